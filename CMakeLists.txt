@@ -43,7 +43,7 @@ find_package(LAPACK REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
 flexwave_library(flexwave_fluid solver/fluid DEPS flexwave_core OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} LAPACK::LAPACK)
 flexwave_library(flexwave_hydrostatics hydrostatics DEPS flexwave_core flexwave_structure)
-flexwave_library(flexwave_response solver/response DEPS flexwave_core)
+flexwave_library(flexwave_response solver/response DEPS flexwave_core flexwave_structure)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 flexwave_library(flexwave_transfer transfer DEPS flexwave_core flexwave_structure PkgConfig::IPOPT)
 # Off-screen images (OSMesa: software OpenGL, no GPU or display) and plots (Cairo).
@@ -51,7 +51,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 flexwave_library(flexwave_render render DEPS flexwave_core flexwave_io PkgConfig::OSMESA PkgConfig::CAIRO)
 flexwave_library(flexwave_pipeline src/pipeline
-  DEPS flexwave_io flexwave_structure flexwave_fluid flexwave_hydrostatics flexwave_response
+  DEPS flexwave_io flexwave_structure flexwave_fluid flexwave_hydrostatics flexwave_response flexwave_transfer
        flexwave_render)
 # The default case, embedded in the binary.
 set(default_case_cpp ${CMAKE_BINARY_DIR}/generated/DefaultCase.cpp)
