@@ -434,6 +434,7 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
         OutputPoint op;
         op.name = p.string("name", std::nullopt);
         op.position = p.vec3("position", std::nullopt);
+        if (p.has("sets")) op.sets = p.strings("sets");
         p.finish();
         c.output_points.push_back(op);
       }
@@ -517,6 +518,24 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
     s.lambda = r.number("lambda", s.lambda, kNonNegative, "");
     s.method = r.string("method", s.method, {"LF-S", "GF-S", "GF-F", "pure"});
     s.smoothing_element_size = r.number("element_size", 0.0, kNonNegative, "m");
+    r.finish();
+  }
+  if (const toml::table* rs = top.table("response", false)) {
+    TableReader r(*rs, "response", file);
+    if (r.has("structural_damping")) {
+      const Range ratio{0.0, 1.0, false, true};
+      auto& z = c.response.structural_damping;
+      if (r.node("structural_damping")->is_array())
+        z = r.numbers("structural_damping", ratio, "");
+      else
+        z = {r.number("structural_damping", std::nullopt, ratio, "")};
+      if (z.size() != 1 && static_cast<int>(z.size()) != c.flexible_modes)
+        throw InputError(r.where(r.node("structural_damping")),
+                         "[response] structural_damping has " + std::to_string(z.size()) +
+                             " ratios for " + std::to_string(c.flexible_modes) +
+                             " flexible modes",
+                         "give one ratio for every flexible mode, or one number for all");
+    }
     r.finish();
   }
   if (const toml::table* hs = top.table("hydrostatics", false)) {

@@ -42,6 +42,7 @@ struct RigidBodySpec {  // rigid cases: mass properties are given, not computed 
 struct OutputPoint {
   std::string name;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m
+  std::vector<std::string> sets;  // element sets whose stresses are averaged there; empty = all
 };
 
 struct PatchSpec {   // a parametric patch of the wetted surface (transfer, seed ch. 3-4)
@@ -72,6 +73,13 @@ struct HydrostaticsSpec {
   bool accept_imbalance = false;  // weight and buoyancy may differ by more than 0.1 %
 };
 
+// [response]: the equations of motion.
+struct ResponseSpec {
+  // Modal structural damping ratios zeta of the flexible modes (B_s,jj = 2 zeta_j omega_j m_jj):
+  // one per flexible mode, or one for all; empty = none.
+  std::vector<double> structural_damping;
+};
+
 struct CaseSpec {
   std::filesystem::path file;  // the case.toml that was read
   std::string name;
@@ -97,6 +105,7 @@ struct CaseSpec {
   std::vector<PatchSpec> patches;
   SmoothingSpec smoothing;
   HydrostaticsSpec hydrostatics;
+  ResponseSpec response;
 };
 
 }  // namespace flexwave

@@ -117,4 +117,11 @@ std::vector<ShellSection> build_sections(const CaseSpec& c, const SurfaceMesh& m
   return sections;
 }
 
+std::vector<std::string> wetted_sets(const CaseSpec& c) {
+  if (!c.hydrostatics.wetted_sets.empty()) return c.hydrostatics.wetted_sets;
+  if (c.structure.generator == "barge") return {"bottom", "side", "end"};
+  if (c.structure.generator == "cylinder") return {"shell", "end"};
+  return {};  // a mesh file or a rigid case: every set
+}
+
 }  // namespace flexwave

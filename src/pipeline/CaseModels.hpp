@@ -2,6 +2,7 @@
 // read), one shell section per element set, the fluid (wetted) mesh.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/CaseSpec.hpp"
@@ -17,5 +18,8 @@ SurfaceMesh build_fluid_mesh(const CaseSpec& c);
 // One section per group of the mesh, from [[structure.sets]]; every group needs a set and every
 // set a group (InputError naming the case file and the set).
 std::vector<ShellSection> build_sections(const CaseSpec& c, const SurfaceMesh& mesh);
+// The structure's wetted sets: [hydrostatics] wetted_sets, else the generator's outer hull
+// (barge: bottom, side, end; cylinder: shell, end), else every set (mesh files, rigid cases).
+std::vector<std::string> wetted_sets(const CaseSpec& c);
 
 }  // namespace flexwave

@@ -14,6 +14,7 @@
 #include "io/AtomicFile.hpp"
 #include "io/JsonWriter.hpp"
 #include "io/TableWriter.hpp"
+#include "pipeline/CaseModels.hpp"
 #include "pipeline/Format.hpp"
 
 namespace flexwave {
@@ -22,13 +23,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 using detail::fmt;
-
-std::vector<std::string> default_wetted_sets(const CaseSpec& c) {
-  if (!c.hydrostatics.wetted_sets.empty()) return c.hydrostatics.wetted_sets;
-  if (c.structure.generator == "barge") return {"bottom", "side", "end"};
-  if (c.structure.generator == "cylinder") return {"shell", "end"};
-  return {};  // a mesh file: every set
-}
 
 // Natural frequencies (Hz) of Psi^T M Psi x'' + (Psi^T K_s Psi + C) x = 0 (no added mass), sorted;
 // a negative eigenvalue gives a negative entry -sqrt(|lambda|) / 2 pi.
@@ -61,7 +55,7 @@ HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome
   PressureStiffnessOptions po;
   po.water_density = c.water_density;
   po.gravity = c.gravity;
-  po.wetted_sets = default_wetted_sets(c);
+  po.wetted_sets = wetted_sets(c);
   po.face_offset = hs.face_offset;
   po.formulation = hs.formulation == "price_wu" ? PressureFormulation::price_wu
                    : (hs.formulation == "newman" || hs.formulation == "riggs")
@@ -144,6 +138,8 @@ HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome
     second = "Riggs's weight term (6.8)";
   }
   out.stiffness = cp + cg;
+  out.pressure_part = cp;
+  out.second_part = cg;
   const double seconds_stiffness = watch.seconds();
   out.asymmetry = asymmetry(out.stiffness);
 

@@ -27,7 +27,8 @@
 namespace flexwave {
 
 struct HydrostaticsOutcome {
-  Eigen::MatrixXd stiffness;  // C, n_modes x n_modes, row = test mode
+  Eigen::MatrixXd stiffness;                   // C, n_modes x n_modes, row = test mode
+  Eigen::MatrixXd pressure_part, second_part;  // C = pressure_part + second_part (K^g, weight)
   Matrix6d classical = Matrix6d::Zero();
   double asymmetry = 0.0;          // max |C - C^T| / max |C|
   double rigid_block_error = 0.0;  // max |C_rigid - classical^T| / max |classical|

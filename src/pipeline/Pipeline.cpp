@@ -5,12 +5,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "hydrostatics/ClassicalRestoring.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/CaseReader.hpp"
 #include "io/JsonWriter.hpp"
 #include "pipeline/DefaultCase.hpp"
+#include "pipeline/HydrostaticsStage.hpp"
 #include "pipeline/ImagesStage.hpp"
 #include "pipeline/ModesStage.hpp"
+#include "pipeline/ResponseStage.hpp"
 
 namespace flexwave {
 
@@ -42,9 +45,34 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
   log.info(command, "case '" + c.name + "' from " + c.file.string() + " -> " + dir.string());
   write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << toml_text; });
   ModesOutcome m = run_modes_stage(c, dir, log);
+  const bool run = std::string(command) == "run";
+  nlohmann::json hydrostatics, response;
+  if (run && !c.periods.empty()) {
+    // The hydrostatic stiffness (flexible: stage 5; rigid: the classical matrix), then the
+    // response on both paths.
+    ResponseInput in;
+    in.mass = m.modes.modal_mass;
+    in.stiffness = m.modes.modal_stiffness;
+    if (c.rigid) {
+      ClassicalRestoringInput ri;
+      ri.displaced = m.displaced;
+      ri.mass = m.mass.mass;
+      ri.centre_of_gravity = m.mass.centre_of_gravity;
+      ri.water_density = c.water_density;
+      ri.gravity = c.gravity;
+      in.restoring = classical_restoring(ri);
+    } else {
+      const HydrostaticsOutcome h = run_hydrostatics_stage(c, m, dir, log);
+      in.restoring = h.stiffness;
+      hydrostatics = h.summary;
+    }
+    const Eigen::Index n = in.mass.rows();
+    in.structural_damping = Eigen::MatrixXd::Zero(n, n);
+    response = run_response_stage(c, m, in, dir, log).summary;
+  }
   // `run` also draws the default images (so far: the dry mode shapes).
   std::vector<std::filesystem::path> images;
-  if (std::string(command) == "run") images = write_mode_images(c, m, dir, log);
+  if (run) images = write_mode_images(c, m, dir, log);
 
   nlohmann::json summary = read_json_or_empty(dir / "summary.json");
   summary["case"] = c.name;
@@ -52,6 +80,14 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
   summary["command"] = command;
   summary["modes"] = m.summary;
   summary["timing_s"]["modes"] = m.summary["seconds"];
+  if (!hydrostatics.is_null()) {
+    summary["hydrostatics"] = hydrostatics;
+    summary["timing_s"]["hydrostatics"] = hydrostatics["timing_s"]["total"];
+  }
+  if (!response.is_null()) {
+    summary["response"] = response;
+    summary["timing_s"]["response"] = response["timing_s"]["total"];
+  }
   summary["timing_s"]["total"] = log.elapsed();
   write_json(dir / "summary.json", summary);
 

@@ -1,0 +1,289 @@
+#include "pipeline/ResponseStage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+#include "core/Error.hpp"
+#include "io/JsonWriter.hpp"
+#include "io/TableWriter.hpp"
+#include "pipeline/Format.hpp"
+#include "pipeline/FrequencyScheduler.hpp"
+#include "pipeline/TransferSetup.hpp"
+#include "solver/fluid/InteriorLid.hpp"
+#include "solver/fluid/PanelMesh.hpp"
+#include "solver/fluid/PanelSolver.hpp"
+#include "solver/response/RigidBodyMotion.hpp"
+
+namespace flexwave {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+using detail::fmt;
+using cd = std::complex<double>;
+
+const char* const kRigidNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+bool is_rotation(int j, int rigid) { return j >= 3 && j < rigid; }
+std::string response_unit(int j, int rigid) { return is_rotation(j, rigid) ? "deg/m" : "m/m"; }
+double response_scale(int j, int rigid) { return is_rotation(j, rigid) ? 180.0 / kPi : 1.0; }
+
+// The largest fluid-vs-structural difference of one kind of quantity: over every series (one
+// quantity at one heading against the period), where the fluid path's magnitude is above
+// `threshold` of the series' peak, max |structural - fluid| / |fluid|. Series whose peak is below
+// `floor` of the largest peak of the kind (zero by symmetry, e.g. sway in head seas) are skipped.
+struct PathDifference {
+  double worst = 0;
+  double period = 0, heading_deg = 0;
+  int index = 0;  // 1-based quantity (mode, point, ...)
+  int series = 0, skipped = 0;
+  nlohmann::json json(const std::string& what) const {
+    return {{"worst_relative", worst},    {what, index},      {"period_s", period},
+            {"heading_deg", heading_deg}, {"series", series}, {"series_below_floor", skipped}};
+  }
+};
+
+template <class Value>
+PathDifference path_difference(const std::vector<ResponseFrequency>& f,
+                               const std::vector<double>& headings, int quantities,
+                               Value value,  // value(frequency, heading, quantity, path 0/1)
+                               double threshold = 0.05, double floor = 1e-6) {
+  PathDifference d;
+  const int nh = static_cast<int>(headings.size());
+  double largest = 0;
+  for (const auto& r : f)
+    if (r.solved)
+      for (int h = 0; h < nh; ++h)
+        for (int i = 0; i < quantities; ++i)
+          largest = std::max(largest, std::abs(value(r, h, i, 0)));
+  for (int h = 0; h < nh; ++h)
+    for (int i = 0; i < quantities; ++i) {
+      double peak = 0;
+      for (const auto& r : f)
+        if (r.solved) peak = std::max(peak, std::abs(value(r, h, i, 0)));
+      if (peak <= floor * largest) {
+        ++d.skipped;
+        continue;
+      }
+      ++d.series;
+      for (const auto& r : f) {
+        if (!r.solved) continue;
+        const cd a = value(r, h, i, 0), b = value(r, h, i, 1);
+        if (std::abs(a) < threshold * peak) continue;
+        const double e = std::abs(b - a) / std::abs(a);
+        if (e > d.worst) {
+          d.worst = e;
+          d.period = r.period;
+          d.heading_deg = headings[static_cast<std::size_t>(h)];
+          d.index = i + 1;
+        }
+      }
+    }
+  return d;
+}
+
+MotionResult solve_path(const ResponseInput& in, double w, const PathResult& p) {
+  MotionEquation eq;
+  eq.omega = w;
+  eq.mass = in.mass;
+  eq.added_mass = p.added_mass;
+  eq.damping = p.damping + in.structural_damping;
+  eq.restoring = in.stiffness + in.restoring;
+  eq.excitation = p.excitation;
+  return solve_motion(eq);
+}
+
+}  // namespace
+
+ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
+                                   const ResponseInput& in, const std::filesystem::path& out_dir,
+                                   Log& log) {
+  const std::string stage = "response";
+  if (c.periods.empty())
+    throw InputError(c.file.string(), "the case has no wave periods",
+                     "add [waves] periods = [...] (s) or { start, stop, step }");
+  Stopwatch total;
+  ResponseOutcome out;
+  const int nm = static_cast<int>(m.modes.shapes.cols()), nr = m.modes.rigid_modes;
+  if (in.mass.rows() != nm || in.stiffness.rows() != nm || in.restoring.rows() != nm ||
+      in.structural_damping.rows() != nm)
+    throw InputError("response",
+                     "the modal matrices do not match the " + std::to_string(nm) + " modes");
+
+  // Transfers (modes out, pressures back) and the panel solver on the fluid mesh.
+  TransferSetup setup = build_transfers(c, m, log);
+  Stopwatch watch;
+  const std::string source = !c.fluid.file.empty() ? c.fluid.file.filename().string()
+                                                   : "generated " + c.fluid.generator + " mesh";
+  PanelMesh mesh = make_panel_mesh(setup.fluid, source);
+  std::vector<PanelGeometry> lid;
+  if (c.fluid_lid) lid = make_interior_lid(mesh, c.fluid_lid_rings);
+  PanelOptions po;
+  po.water_density = c.water_density;
+  po.gravity = c.gravity;
+  const int n_lid = static_cast<int>(lid.size());
+  const PanelSolver solver(std::move(mesh), po, std::move(lid));
+  const double seconds_rankine = watch.seconds();
+  log.info(stage, "fluid mesh: " + std::to_string(solver.mesh().panel_count()) + " panels, " +
+                      std::to_string(n_lid) + " lid panels, symmetry " +
+                      solver.symmetry_description() + "; Rankine influence matrices in " +
+                      fmt("%.2f", seconds_rankine) + " s");
+
+  std::vector<double> headings;
+  for (double h : c.headings_deg) headings.push_back(h * kPi / 180.0);
+  const int nh = static_cast<int>(headings.size());
+  const int np = solver.mesh().panel_count();
+  const double rho = c.water_density;
+
+  out.frequencies.resize(c.periods.size());
+  double seconds_fluid = 0, seconds_transfer = 0, seconds_motion = 0;
+  const std::vector<FrequencyTask> tasks = tasks_for_periods(c.periods);
+  const std::vector<FrequencyFailure> failures = run_frequency_tasks(
+      tasks,
+      [&](const FrequencyTask& t) {
+        ResponseFrequency r;
+        r.period = t.period;
+        r.omega = t.omega;
+        const double w = t.omega;
+        Stopwatch sw;
+        const FrequencyResult f = solver.solve(w, setup.mode_normals, headings);
+        seconds_fluid += sw.seconds();
+        r.fluid_rcond = f.reciprocal_condition;
+        r.fluid.added_mass = f.added_mass;
+        r.fluid.damping = f.damping;
+        r.fluid.excitation = f.excitation_pressure;
+
+        // Every radiation (per unit mode velocity) and diffraction field as panel pressure
+        // p = i omega rho phi, transferred in one solve.
+        sw = Stopwatch();
+        const cd iwr(0.0, w * rho);
+        Eigen::MatrixXcd p(np, nm + nh);
+        p.leftCols(nm) = iwr * f.radiation_potential;
+        if (nh > 0) p.rightCols(nh) = iwr * (f.incident_potential + f.scattered_potential);
+        const PressureTransferResult tr = setup.pressure->apply(p);
+        // F_ij = i omega f_ij with f_ij = A_ij + i B_ij / omega (PanelSolver.hpp).
+        const Eigen::MatrixXcd fs = tr.structure_forces.leftCols(nm) / cd(0.0, w);
+        r.structure.added_mass = fs.real();
+        r.structure.damping = w * fs.imag();
+        r.structure.excitation = tr.structure_forces.rightCols(nh);
+        r.work_mismatch = tr.work_mismatch.size() ? tr.work_mismatch.maxCoeff() : 0.0;
+        seconds_transfer += sw.seconds();
+
+        sw = Stopwatch();
+        if (nh > 0) {
+          r.fluid.response = solve_path(in, w, r.fluid).response;
+          r.structure.response = solve_path(in, w, r.structure).response;
+        }
+        seconds_motion += sw.seconds();
+        r.solved = true;
+        out.frequencies[static_cast<std::size_t>(t.index)] = std::move(r);
+      },
+      log, stage);
+  out.failed = static_cast<int>(failures.size());
+
+  // Tables.
+  watch = Stopwatch();
+  const std::filesystem::path dir = out_dir / "response";
+  CsvTable q({"path", "period_s", "heading_deg", "mode", "abs", "phase_deg", "unit"});
+  CsvTable coefficients({"path", "period_s", "i", "j", "added_mass", "damping"});
+  CsvTable excitation({"path", "period_s", "heading_deg", "mode", "re", "im"});
+  const char* const paths[2] = {"fluid", "structure"};
+  for (const auto& r : out.frequencies) {
+    if (!r.solved) continue;
+    for (int pth = 0; pth < 2; ++pth) {
+      const PathResult& pr = pth == 0 ? r.fluid : r.structure;
+      for (int i = 0; i < nm; ++i)
+        for (int j = 0; j < nm; ++j)
+          coefficients.add_row({std::string(paths[pth]), r.period, static_cast<long long>(i + 1),
+                                static_cast<long long>(j + 1), pr.added_mass(i, j),
+                                pr.damping(i, j)});
+      for (int h = 0; h < nh; ++h)
+        for (int j = 0; j < nm; ++j) {
+          const double hd = c.headings_deg[static_cast<std::size_t>(h)];
+          const cd x = pr.excitation(j, h), v = pr.response(j, h);
+          excitation.add_row({std::string(paths[pth]), r.period, hd, static_cast<long long>(j + 1),
+                              x.real(), x.imag()});
+          q.add_row({std::string(paths[pth]), r.period, hd, static_cast<long long>(j + 1),
+                     response_scale(j, nr) * std::abs(v), -std::arg(v) * 180.0 / kPi,
+                     response_unit(j, nr)});
+        }
+    }
+  }
+  q.write(dir / "normal_coordinates.csv");
+  coefficients.write(dir / "coefficients.csv");
+  excitation.write(dir / "excitation.csv");
+  const double seconds_write = watch.seconds();
+
+  // Fluid path against structural path.
+  const auto q_of = [](const ResponseFrequency& r, int h, int i, int pth) {
+    return (pth == 0 ? r.fluid : r.structure).response(i, h);
+  };
+  const auto x_of = [](const ResponseFrequency& r, int h, int i, int pth) {
+    return (pth == 0 ? r.fluid : r.structure).excitation(i, h);
+  };
+  const PathDifference dq = path_difference(out.frequencies, c.headings_deg, nm, q_of);
+  const PathDifference dx = path_difference(out.frequencies, c.headings_deg, nm, x_of);
+  double work = 0, a_diff = 0, b_diff = 0;
+  for (const auto& r : out.frequencies) {
+    if (!r.solved) continue;
+    work = std::max(work, r.work_mismatch);
+    // Relative to the diagonal scale sqrt(|A_ii A_jj|) of the fluid path.
+    for (int i = 0; i < nm; ++i)
+      for (int j = 0; j < nm; ++j) {
+        const double sa = std::sqrt(std::abs(r.fluid.added_mass(i, i) * r.fluid.added_mass(j, j)));
+        const double sb = std::sqrt(std::abs(r.fluid.damping(i, i) * r.fluid.damping(j, j)));
+        if (sa > 0)
+          a_diff = std::max(a_diff,
+                            std::abs(r.structure.added_mass(i, j) - r.fluid.added_mass(i, j)) / sa);
+        if (sb > 1e-6 * sa * r.omega)
+          b_diff =
+              std::max(b_diff, std::abs(r.structure.damping(i, j) - r.fluid.damping(i, j)) / sb);
+      }
+  }
+  std::vector<std::string> mode_names;
+  for (int j = 0; j < nm; ++j)
+    mode_names.push_back(j < nr && nr == 6 ? std::string(kRigidNames[j])
+                                           : m.modes.kind[static_cast<std::size_t>(j)]);
+
+  nlohmann::json& s = out.summary;
+  s["periods"] = static_cast<int>(c.periods.size());
+  s["headings_deg"] = c.headings_deg;
+  s["modes"] = mode_names;
+  s["panels"] = np;
+  s["lid_panels"] = n_lid;
+  s["symmetry"] = solver.symmetry_description();
+  s["transfer"] = setup.summary;
+  s["failed_periods"] = nlohmann::json::array();
+  for (const auto& f : failures)
+    s["failed_periods"].push_back({{"period_s", f.period}, {"message", f.message}});
+  s["path_difference"] = {
+      {"normal_coordinates", dq.json("mode")},
+      {"excitation", dx.json("mode")},
+      {"added_mass_over_diagonal", a_diff},
+      {"damping_over_diagonal", b_diff},
+      {"energy_mismatch_of_the_transfer", work},
+      {"definition",
+       "max |structural - fluid| / |fluid| over the periods where |fluid| > 5 % of the series' "
+       "peak, series (one quantity, one heading) below 1e-6 of the largest peak skipped; A and B "
+       "relative to sqrt(|X_ii X_jj|) of the fluid path"}};
+  s["conventions"] =
+      "modes 1..6 surge, sway, heave, roll, pitch, yaw about the origin, then the dry flexible "
+      "modes (unit displacement at the reference point); phasors of exp(-i omega t) per m of wave "
+      "amplitude; phase_deg = lead over the incident wave elevation at the origin";
+  s["timing_s"] = {{"transfer_setup", setup.summary["seconds"]},
+                   {"rankine_influence", seconds_rankine},
+                   {"fluid", seconds_fluid},
+                   {"pressure_transfer", seconds_transfer},
+                   {"motions", seconds_motion},
+                   {"write", seconds_write},
+                   {"total", total.seconds()}};
+  write_json(dir / "summary.json", s);
+  log.info(stage, "fluid vs structural path: normal coordinates " + fmt("%.3f", 100 * dq.worst) +
+                      " % (mode " + std::to_string(dq.index) + ", T = " + fmt("%.4g", dq.period) +
+                      " s, heading " + fmt("%.4g", dq.heading_deg) + " deg), exciting forces " +
+                      fmt("%.3f", 100 * dx.worst) + " %, A " + fmt("%.3f", 100 * a_diff) +
+                      " %, B " + fmt("%.3f", 100 * b_diff) + " % of the diagonal");
+  return out;
+}
+
+}  // namespace flexwave

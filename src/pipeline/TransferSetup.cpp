@@ -1,0 +1,159 @@
+#include "pipeline/TransferSetup.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/Error.hpp"
+#include "pipeline/CaseDomain.hpp"
+#include "pipeline/CaseModels.hpp"
+#include "pipeline/Format.hpp"
+#include "transfer/SmoothingMesh.hpp"
+#include "transfer/SmoothingTransfer.hpp"
+
+namespace flexwave {
+
+using detail::fmt;
+
+namespace {
+
+PressureMethod method_of(const CaseSpec& c) {
+  std::string m = c.smoothing.method;
+  std::transform(m.begin(), m.end(), m.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  if (m == "lf-s") return PressureMethod::lf_s;
+  if (m == "gf-s") return PressureMethod::gf_s;
+  if (m == "gf-f") return PressureMethod::gf_f;
+  if (m == "pure") return PressureMethod::pure;
+  throw InputError(c.file.string(),
+                   "[smoothing] method = \"" + c.smoothing.method + "\" is unknown",
+                   "use one of \"LF-S\", \"GF-S\", \"GF-F\", \"pure\"");
+}
+
+// Structural elements of the wetted sets with every node at or below the still-water plane.
+std::vector<int> wetted_elements_of(const CaseSpec& c, const SurfaceMesh& s, double size) {
+  const std::vector<std::string> sets = wetted_sets(c);
+  std::vector<int> groups;
+  for (const auto& name : sets) {
+    const int g = s.group_index(name);
+    if (g < 0)
+      throw InputError(c.file.string(), "wetted set '" + name + "' is not a set of the structure",
+                       "fix [hydrostatics] wetted_sets");
+    groups.push_back(g);
+  }
+  std::vector<int> out;
+  const double tol = 1e-6 * size;
+  for (int e = 0; e < s.element_count(); ++e) {
+    const MeshElement& el = s.elements[static_cast<std::size_t>(e)];
+    if (!groups.empty() && std::find(groups.begin(), groups.end(), el.group) == groups.end())
+      continue;
+    bool wet = true;
+    for (int k = 0; k < el.node_count(); ++k)
+      wet = wet && s.nodes(el.nodes[static_cast<std::size_t>(k)], 2) <= tol;
+    if (wet) out.push_back(e);
+  }
+  if (out.empty())
+    throw InputError(c.file.string(), "no element of the structure's wetted sets is below z = 0",
+                     "check the draft and [hydrostatics] wetted_sets");
+  return out;
+}
+
+}  // namespace
+
+TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log) {
+  const std::string stage = "transfer";
+  Stopwatch watch;
+  TransferSetup t;
+  const SurfaceMesh& s = m.model.mesh;
+  t.fluid = build_fluid_mesh(c);
+  const double size = (s.nodes.colwise().maxCoeff() - s.nodes.colwise().minCoeff()).norm();
+  t.wetted_elements = wetted_elements_of(c, s, size);
+  std::vector<char> used(static_cast<std::size_t>(s.node_count()), 0);
+  for (int e : t.wetted_elements) {
+    const MeshElement& el = s.elements[static_cast<std::size_t>(e)];
+    for (int k = 0; k < el.node_count(); ++k)
+      used[static_cast<std::size_t>(el.nodes[static_cast<std::size_t>(k)])] = 1;
+  }
+  for (int n = 0; n < s.node_count(); ++n)
+    if (used[static_cast<std::size_t>(n)]) t.source_nodes.push_back(n);
+  const int ns = static_cast<int>(t.source_nodes.size());
+  Eigen::MatrixX3d sources(ns, 3);
+  for (int q = 0; q < ns; ++q)
+    sources.row(q) = s.nodes.row(t.source_nodes[static_cast<std::size_t>(q)]);
+
+  const ParametricDomain domain = build_parametric_domain(c);
+  const SmoothingSpec& sp = c.smoothing;
+
+  // Modes: structure -> fluid, one smoothing element per wetted structural element (1:1).
+  const double h_modes =
+      sp.smoothing_element_size > 0
+          ? sp.smoothing_element_size
+          : smoothing_size_for_ratio(domain, static_cast<int>(t.wetted_elements.size()), 1.0);
+  SmoothingTransferOptions mo;
+  mo.smoothing.alpha = sp.displacement_alpha;
+  mo.smoothing.beta = sp.displacement_beta;
+  const SmoothingTransfer modes(SmoothingMesh(domain, grids_for_size(domain, h_modes)), sources,
+                                fluid_transfer_points(t.fluid), mo);
+  const Eigen::MatrixXd at_targets = transfer_mode_shapes(modes, m.modes.shapes, t.source_nodes);
+  const int np = t.fluid.element_count(), nm = static_cast<int>(m.modes.shapes.cols());
+  t.centroid_modes = at_targets.topRows(3 * np);
+  t.mode_normals.resize(np, nm);
+  for (int p = 0; p < np; ++p) {
+    const Eigen::Vector3d n = t.fluid.element_normal(p);
+    for (int j = 0; j < nm; ++j)
+      t.mode_normals(p, j) = n.dot(t.centroid_modes.block<3, 1>(3 * p, j));
+  }
+  // The rigid modes are known exactly at the panels: the transfer's error on them.
+  const int nr = std::min(m.modes.rigid_modes, nm);
+  t.rigid_normal_error = Eigen::VectorXd::Zero(nr);
+  for (int j = 0; j < nr; ++j) {
+    double err = 0, big = 0;
+    for (int p = 0; p < np; ++p) {
+      const Eigen::Vector3d x = t.fluid.element_centroid(p), n = t.fluid.element_normal(p);
+      Eigen::Vector3d u = Eigen::Vector3d::Zero();
+      if (j < 3)
+        u(j) = 1.0;
+      else
+        u = Eigen::Vector3d(Eigen::Vector3d::Unit(j - 3)).cross(x);
+      big = std::max(big, std::abs(u.dot(n)));
+      err = std::max(err, std::abs(u.dot(n) - t.mode_normals(p, j)));
+    }
+    t.rigid_normal_error(j) = big > 0 ? err / big : 0.0;
+  }
+  const double seconds_modes = watch.seconds();
+  log.info(stage, "modes to the fluid mesh: " + std::to_string(ns) + " structural nodes -> " +
+                      std::to_string(np) + " panels; " + modes.summary().text() +
+                      "; rigid modes' psi.n error " +
+                      fmt("%.2e", nr ? t.rigid_normal_error.maxCoeff() : 0.0) + " (" +
+                      fmt("%.2f", seconds_modes) + " s)");
+
+  // Pressures: fluid -> structure, 4 panels per smoothing element (the seed's choice).
+  watch = Stopwatch();
+  PressureTransferOptions po;
+  po.method = method_of(c);
+  po.smoothing.alpha = sp.pressure_alpha;
+  po.smoothing.beta = sp.pressure_beta;
+  po.lambda = sp.lambda;
+  const double h_pressure = smoothing_size_for_ratio(domain, np, 4.0);
+  // Mesh nodes come first among the FE nodes (then the quadrilaterals' centres).
+  StructuralSurface st{s, t.wetted_elements,
+                       translations_of(m.modes.shapes).topRows(3 * s.node_count())};
+  t.pressure = std::make_unique<PressureTransfer>(
+      SmoothingMesh(domain, grids_for_size(domain, h_pressure)),
+      fluid_panels(t.fluid, t.centroid_modes), std::move(st), po);
+  log.info(stage, "pressures to the structure: " + t.pressure->summary().text() + " (" +
+                      fmt("%.2f", watch.seconds()) + " s)");
+
+  t.summary = {{"structural_source_nodes", ns},
+               {"wetted_structural_elements", static_cast<long long>(t.wetted_elements.size())},
+               {"fluid_panels", np},
+               {"mode_smoothing_element_size_m", h_modes},
+               {"pressure_smoothing_element_size_m", h_pressure},
+               {"pressure_method", to_string(po.method)},
+               {"lambda", po.lambda},
+               {"rigid_mode_normal_error", detail::json_array(t.rigid_normal_error)},
+               {"max_fluid_point_distance_m", modes.summary().max_target_distance},
+               {"seconds", {{"modes", seconds_modes}, {"pressure_setup", watch.seconds()}}}};
+  return t;
+}
+
+}  // namespace flexwave

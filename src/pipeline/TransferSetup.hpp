@@ -1,0 +1,43 @@
+// The two transfers of the hydroelastic pipeline (Huang 2004 ch. 3; docs/MISSION.md steps 2 and
+// 4), built once per case: the dry modes from the structure's wetted nodes to the fluid panels
+// (pure smoothing, displacement settings of [smoothing]) and the pressure fields from the fluid
+// panels back to the structure's wetted elements (the [smoothing] method, LF-S by default).
+// Everything here depends on the meshes and the modes only; every pressure field of every
+// frequency is one more right-hand side of the same factorised systems.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/CaseSpec.hpp"
+#include "core/Log.hpp"
+#include "core/SurfaceMesh.hpp"
+#include "pipeline/ModesStage.hpp"
+#include "transfer/PressureTransfer.hpp"
+
+namespace flexwave {
+
+struct TransferSetup {
+  SurfaceMesh fluid;  // the wetted fluid mesh
+  // Structural elements that carry the transferred pressure (wetted sets, below z = 0) and the
+  // mesh nodes that feed the mode transfer (the nodes of those elements).
+  std::vector<int> wetted_elements, source_nodes;
+  // Modes at the fluid panels: (3 n_panels) x n_modes, row 3 c + k = component k at centroid c.
+  Eigen::MatrixXd centroid_modes;
+  // psi_j . n at the centroids, n out of the body (PanelSolver's mode_normals): n_panels x n_modes.
+  Eigen::MatrixXd mode_normals;
+  // The rigid modes' transfer error: max |transferred - exact| psi . n over the panels, relative
+  // to the largest exact value, per rigid mode (6 entries; empty for no rigid modes).
+  Eigen::VectorXd rigid_normal_error;
+  std::unique_ptr<PressureTransfer> pressure;
+  nlohmann::json summary;
+};
+
+// Builds both transfers for the case. Throws InputError when a mesh does not lie on the case's
+// parametric patches, when no structural element is wetted, or for bad [smoothing] settings.
+// The structural mesh is modes.model.mesh (rigid cases too: their surface mesh and rigid modes).
+TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& modes, Log& log);
+
+}  // namespace flexwave
