@@ -227,17 +227,19 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   for (const auto& r : out.frequencies) {
     if (!r.solved) continue;
     work = std::max(work, r.work_mismatch);
-    // Relative to the diagonal scale sqrt(|A_ii A_jj|) of the fluid path.
+    // Relative to the diagonal scale sqrt(|A_ii A_jj|) of the fluid path, floored at 1e-3 of
+    // sqrt(m_ii m_jj) (omega times that for B) so that modes with almost no hydrodynamic
+    // coefficient (yaw of a body of revolution) do not divide by round-off.
     for (int i = 0; i < nm; ++i)
       for (int j = 0; j < nm; ++j) {
-        const double sa = std::sqrt(std::abs(r.fluid.added_mass(i, i) * r.fluid.added_mass(j, j)));
-        const double sb = std::sqrt(std::abs(r.fluid.damping(i, i) * r.fluid.damping(j, j)));
-        if (sa > 0)
-          a_diff = std::max(a_diff,
-                            std::abs(r.structure.added_mass(i, j) - r.fluid.added_mass(i, j)) / sa);
-        if (sb > 1e-6 * sa * r.omega)
-          b_diff =
-              std::max(b_diff, std::abs(r.structure.damping(i, j) - r.fluid.damping(i, j)) / sb);
+        const double floor = 1e-3 * std::sqrt(std::abs(in.mass(i, i) * in.mass(j, j)));
+        const double sa = std::max(
+            floor, std::sqrt(std::abs(r.fluid.added_mass(i, i) * r.fluid.added_mass(j, j))));
+        const double sb = std::max(
+            r.omega * floor, std::sqrt(std::abs(r.fluid.damping(i, i) * r.fluid.damping(j, j))));
+        a_diff = std::max(a_diff,
+                          std::abs(r.structure.added_mass(i, j) - r.fluid.added_mass(i, j)) / sa);
+        b_diff = std::max(b_diff, std::abs(r.structure.damping(i, j) - r.fluid.damping(i, j)) / sb);
       }
   }
   std::vector<std::string> mode_names;
@@ -265,7 +267,8 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
       {"definition",
        "max |structural - fluid| / |fluid| over the periods where |fluid| > 5 % of the series' "
        "peak, series (one quantity, one heading) below 1e-6 of the largest peak skipped; A and B "
-       "relative to sqrt(|X_ii X_jj|) of the fluid path"}};
+       "relative to max(sqrt(|X_ii X_jj|), 1e-3 sqrt(m_ii m_jj) (omega for B)) of the fluid "
+       "path"}};
   s["conventions"] =
       "modes 1..6 surge, sway, heave, roll, pitch, yaw about the origin, then the dry flexible "
       "modes (unit displacement at the reference point); phasors of exp(-i omega t) per m of wave "

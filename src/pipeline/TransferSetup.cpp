@@ -83,48 +83,65 @@ TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log
   const ParametricDomain domain = build_parametric_domain(c);
   const SmoothingSpec& sp = c.smoothing;
 
-  // Modes: structure -> fluid, one smoothing element per wetted structural element (1:1).
-  const double h_modes =
-      sp.smoothing_element_size > 0
-          ? sp.smoothing_element_size
-          : smoothing_size_for_ratio(domain, static_cast<int>(t.wetted_elements.size()), 1.0);
-  SmoothingTransferOptions mo;
-  mo.smoothing.alpha = sp.displacement_alpha;
-  mo.smoothing.beta = sp.displacement_beta;
-  const SmoothingTransfer modes(SmoothingMesh(domain, grids_for_size(domain, h_modes)), sources,
-                                fluid_transfer_points(t.fluid), mo);
-  const Eigen::MatrixXd at_targets = transfer_mode_shapes(modes, m.modes.shapes, t.source_nodes);
+  // Modes: structure -> fluid, one smoothing element per wetted structural element (1:1). The
+  // rigid modes are known exactly at the panels and are set there; the transfer's error on them
+  // is kept as a check of the transfer. A rigid case needs no transfer at all.
   const int np = t.fluid.element_count(), nm = static_cast<int>(m.modes.shapes.cols());
-  t.centroid_modes = at_targets.topRows(3 * np);
+  const int nr = std::min(m.modes.rigid_modes, nm);
+  const Eigen::MatrixX3d targets = fluid_transfer_points(t.fluid);
+  const auto rigid_value = [&](int j, const Eigen::Vector3d& x) {
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    if (j < 3)
+      u(j) = 1.0;
+    else
+      u = Eigen::Vector3d(Eigen::Vector3d::Unit(j - 3)).cross(x);
+    return u;
+  };
+  t.centroid_modes = Eigen::MatrixXd::Zero(3 * np, nm);
+  double h_modes = 0, max_target_distance = 0;
+  std::string mode_text = "rigid modes only: set exactly at the panels";
+  if (nm > nr) {
+    h_modes =
+        sp.smoothing_element_size > 0
+            ? sp.smoothing_element_size
+            : smoothing_size_for_ratio(domain, static_cast<int>(t.wetted_elements.size()), 1.0);
+    SmoothingTransferOptions mo;
+    mo.smoothing.alpha = sp.displacement_alpha;
+    mo.smoothing.beta = sp.displacement_beta;
+    const SmoothingTransfer modes(SmoothingMesh(domain, grids_for_size(domain, h_modes)), sources,
+                                  targets, mo);
+    t.centroid_modes = transfer_mode_shapes(modes, m.modes.shapes, t.source_nodes).topRows(3 * np);
+    max_target_distance = modes.summary().max_target_distance;
+    mode_text = std::to_string(ns) + " structural nodes -> " + std::to_string(np) + " panels; " +
+                modes.summary().text();
+  }
+  t.rigid_normal_error = Eigen::VectorXd::Zero(nr);
+  for (int j = 0; j < nr; ++j) {
+    double err = 0, big = 0;
+    for (int p = 0; p < np; ++p) {
+      const Eigen::Vector3d u = rigid_value(j, t.fluid.element_centroid(p));
+      const Eigen::Vector3d n = t.fluid.element_normal(p);
+      if (nm > nr) {
+        big = std::max(big, std::abs(u.dot(n)));
+        err = std::max(err, std::abs(u.dot(n) - n.dot(t.centroid_modes.block<3, 1>(3 * p, j))));
+      }
+      t.centroid_modes.block<3, 1>(3 * p, j) = u;
+    }
+    t.rigid_normal_error(j) = big > 0 ? err / big : 0.0;
+  }
   t.mode_normals.resize(np, nm);
   for (int p = 0; p < np; ++p) {
     const Eigen::Vector3d n = t.fluid.element_normal(p);
     for (int j = 0; j < nm; ++j)
       t.mode_normals(p, j) = n.dot(t.centroid_modes.block<3, 1>(3 * p, j));
   }
-  // The rigid modes are known exactly at the panels: the transfer's error on them.
-  const int nr = std::min(m.modes.rigid_modes, nm);
-  t.rigid_normal_error = Eigen::VectorXd::Zero(nr);
-  for (int j = 0; j < nr; ++j) {
-    double err = 0, big = 0;
-    for (int p = 0; p < np; ++p) {
-      const Eigen::Vector3d x = t.fluid.element_centroid(p), n = t.fluid.element_normal(p);
-      Eigen::Vector3d u = Eigen::Vector3d::Zero();
-      if (j < 3)
-        u(j) = 1.0;
-      else
-        u = Eigen::Vector3d(Eigen::Vector3d::Unit(j - 3)).cross(x);
-      big = std::max(big, std::abs(u.dot(n)));
-      err = std::max(err, std::abs(u.dot(n) - t.mode_normals(p, j)));
-    }
-    t.rigid_normal_error(j) = big > 0 ? err / big : 0.0;
-  }
   const double seconds_modes = watch.seconds();
-  log.info(stage, "modes to the fluid mesh: " + std::to_string(ns) + " structural nodes -> " +
-                      std::to_string(np) + " panels; " + modes.summary().text() +
-                      "; rigid modes' psi.n error " +
-                      fmt("%.2e", nr ? t.rigid_normal_error.maxCoeff() : 0.0) + " (" +
-                      fmt("%.2f", seconds_modes) + " s)");
+  log.info(stage,
+           "modes to the fluid mesh: " + mode_text +
+               (nm > nr ? "; the rigid modes' psi.n by the transfer within " +
+                              fmt("%.2e", nr ? t.rigid_normal_error.maxCoeff() : 0.0) + " of exact"
+                        : std::string()) +
+               " (" + fmt("%.2f", seconds_modes) + " s)");
 
   // Pressures: fluid -> structure, 4 panels per smoothing element (the seed's choice).
   watch = Stopwatch();
@@ -143,16 +160,17 @@ TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log
   log.info(stage, "pressures to the structure: " + t.pressure->summary().text() + " (" +
                       fmt("%.2f", watch.seconds()) + " s)");
 
-  t.summary = {{"structural_source_nodes", ns},
-               {"wetted_structural_elements", static_cast<long long>(t.wetted_elements.size())},
-               {"fluid_panels", np},
-               {"mode_smoothing_element_size_m", h_modes},
-               {"pressure_smoothing_element_size_m", h_pressure},
-               {"pressure_method", to_string(po.method)},
-               {"lambda", po.lambda},
-               {"rigid_mode_normal_error", detail::json_array(t.rigid_normal_error)},
-               {"max_fluid_point_distance_m", modes.summary().max_target_distance},
-               {"seconds", {{"modes", seconds_modes}, {"pressure_setup", watch.seconds()}}}};
+  t.summary = {
+      {"structural_source_nodes", ns},
+      {"wetted_structural_elements", static_cast<long long>(t.wetted_elements.size())},
+      {"fluid_panels", np},
+      {"mode_smoothing_element_size_m", h_modes},
+      {"pressure_smoothing_element_size_m", h_pressure},
+      {"pressure_method", to_string(po.method)},
+      {"lambda", po.lambda},
+      {"rigid_mode_normal_error_of_the_transfer", detail::json_array(t.rigid_normal_error)},
+      {"max_fluid_point_distance_m", max_target_distance},
+      {"seconds", {{"modes", seconds_modes}, {"pressure_setup", watch.seconds()}}}};
   return t;
 }
 

@@ -62,8 +62,10 @@ TEST(BargeResponse, EveryPeriodSolvedAndThePathsAgree) {
   // Issue 6: within 3 % wherever the response is above 5 % of its peak.
   EXPECT_LT(d["normal_coordinates"]["worst_relative"].get<double>(), 0.03);
   EXPECT_LT(d["added_mass_over_diagonal"].get<double>(), 0.01);
-  // The rigid modes reach the panels exactly (linear fields on plane patches).
-  EXPECT_LT(r.response.summary["transfer"]["rigid_mode_normal_error"][0].get<double>(), 1e-6);
+  // The mode transfer carries the rigid modes exactly (linear fields on plane patches); the
+  // pipeline then uses their exact values.
+  for (const auto& e : r.response.summary["transfer"]["rigid_mode_normal_error_of_the_transfer"])
+    EXPECT_LT(e.get<double>(), 1e-6);
 }
 
 // Head seas on a barge symmetric about y = 0: no sway, roll, yaw, twist or horizontal bending.
