@@ -20,7 +20,7 @@ total = t["total"]
 parts = {"modes": t["modes"], "hydrostatics": t.get("hydrostatics", 0),
          "transfer set-up": r["transfer_setup"]["modes"] + r["transfer_setup"]["pressure_setup"],
          "Rankine": r["rankine_influence"], "fluid (60 periods)": r["fluid"],
-         "pressure transfer": r["pressure_transfer"], "motions": r["motions"]}
+         "pressure transfer": r["pressure_transfer"], "motions + recovery": r["motions_and_recovery"]}
 print(sys.argv[2], "| total %.1f s |" % total,
       ", ".join("%s %.1f s (%.0f %%)" % (k, v, 100 * v / total) for k, v in parts.items()))
 PY

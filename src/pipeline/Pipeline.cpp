@@ -14,6 +14,7 @@
 #include "pipeline/ImagesStage.hpp"
 #include "pipeline/ModesStage.hpp"
 #include "pipeline/ResponseStage.hpp"
+#include "solver/response/ModalDamping.hpp"
 
 namespace flexwave {
 
@@ -64,10 +65,17 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
     } else {
       const HydrostaticsOutcome h = run_hydrostatics_stage(c, m, dir, log);
       in.restoring = h.stiffness;
+      if (c.hydrostatics.formulation == "complete" || c.hydrostatics.formulation == "riggs")
+        in.restoring_pressure_only = h.pressure_part;
       hydrostatics = h.summary;
     }
+    // Modal structural damping of the flexible modes ([response] structural_damping).
     const Eigen::Index n = in.mass.rows();
-    in.structural_damping = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd zeta = Eigen::VectorXd::Zero(n);
+    const std::vector<double>& z = c.response.structural_damping;
+    for (Eigen::Index j = m.modes.rigid_modes; j < n && !z.empty(); ++j)
+      zeta(j) = z.size() == 1 ? z[0] : z[static_cast<std::size_t>(j - m.modes.rigid_modes)];
+    in.structural_damping = modal_structural_damping(in.mass, m.modes.omega, zeta);
     response = run_response_stage(c, m, in, dir, log).summary;
   }
   // `run` also draws the default images (so far: the dry mode shapes).

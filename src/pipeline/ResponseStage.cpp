@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include "core/Error.hpp"
 #include "io/JsonWriter.hpp"
@@ -13,7 +14,9 @@
 #include "solver/fluid/InteriorLid.hpp"
 #include "solver/fluid/PanelMesh.hpp"
 #include "solver/fluid/PanelSolver.hpp"
+#include "solver/response/ModalRecovery.hpp"
 #include "solver/response/RigidBodyMotion.hpp"
+#include "solver/response/WetFrequencies.hpp"
 
 namespace flexwave {
 namespace {
@@ -135,6 +138,19 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   const int np = solver.mesh().panel_count();
   const double rho = c.water_density;
 
+  // Output points (flexible cases: the shell model's nodes and element stresses).
+  ModalRecovery recovery;
+  const bool recover = !c.rigid && !c.output_points.empty();
+  if (recover) {
+    std::vector<RecoveryPointSpec> specs;
+    for (const OutputPoint& o : c.output_points) specs.push_back({o.name, o.position, o.sets});
+    const double tol = c.structure_element_size > 0 ? 0.5 * c.structure_element_size : 1e-3;
+    recovery = modal_recovery(m.model, m.modes.shapes, specs, tol);
+  }
+  const Eigen::MatrixXcd rec_u = recovery.displacement.cast<cd>();
+  const Eigen::MatrixXcd rec_s = recovery.stress.cast<cd>();
+  const int npts = static_cast<int>(recovery.points.size());
+
   out.frequencies.resize(c.periods.size());
   double seconds_fluid = 0, seconds_transfer = 0, seconds_motion = 0;
   const std::vector<FrequencyTask> tasks = tasks_for_periods(c.periods);
@@ -173,6 +189,11 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
         if (nh > 0) {
           r.fluid.response = solve_path(in, w, r.fluid).response;
           r.structure.response = solve_path(in, w, r.structure).response;
+          if (recover)
+            for (PathResult* pr : {&r.fluid, &r.structure}) {
+              pr->displacement = rec_u * pr->response;
+              pr->stress = rec_s * pr->response;
+            }
         }
         seconds_motion += sw.seconds();
         r.solved = true;
@@ -187,6 +208,11 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   CsvTable q({"path", "period_s", "heading_deg", "mode", "abs", "phase_deg", "unit"});
   CsvTable coefficients({"path", "period_s", "i", "j", "added_mass", "damping"});
   CsvTable excitation({"path", "period_s", "heading_deg", "mode", "re", "im"});
+  CsvTable displacements(
+      {"path", "period_s", "heading_deg", "point", "component", "abs", "phase_deg", "unit"});
+  CsvTable stresses(
+      {"path", "period_s", "heading_deg", "point", "component", "abs", "phase_deg", "unit"});
+  const char* const xyz[3] = {"ux", "uy", "uz"};
   const char* const paths[2] = {"fluid", "structure"};
   for (const auto& r : out.frequencies) {
     if (!r.solved) continue;
@@ -207,11 +233,32 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
                      response_scale(j, nr) * std::abs(v), -std::arg(v) * 180.0 / kPi,
                      response_unit(j, nr)});
         }
+      if (!recover) continue;
+      for (int h = 0; h < nh; ++h)
+        for (int pt = 0; pt < npts; ++pt) {
+          const double hd = c.headings_deg[static_cast<std::size_t>(h)];
+          const std::string& name = recovery.points[static_cast<std::size_t>(pt)].name;
+          for (int k = 0; k < 3; ++k) {
+            const cd v = pr.displacement(3 * pt + k, h);
+            displacements.add_row({std::string(paths[pth]), r.period, hd, name, std::string(xyz[k]),
+                                   std::abs(v), -std::arg(v) * 180.0 / kPi, std::string("m/m")});
+          }
+          for (int k = 0; k < kStressComponents; ++k) {
+            const cd v = pr.stress(kStressComponents * pt + k, h);
+            stresses.add_row({std::string(paths[pth]), r.period, hd, name,
+                              std::string(stress_component_name(k)), std::abs(v),
+                              -std::arg(v) * 180.0 / kPi, std::string("Pa/m")});
+          }
+        }
     }
   }
   q.write(dir / "normal_coordinates.csv");
   coefficients.write(dir / "coefficients.csv");
   excitation.write(dir / "excitation.csv");
+  if (recover) {
+    displacements.write(dir / "displacements.csv");
+    stresses.write(dir / "stresses.csv");
+  }
   const double seconds_write = watch.seconds();
 
   // Fluid path against structural path.
@@ -223,6 +270,79 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   };
   const PathDifference dq = path_difference(out.frequencies, c.headings_deg, nm, q_of);
   const PathDifference dx = path_difference(out.frequencies, c.headings_deg, nm, x_of);
+  PathDifference du, ds;
+  if (recover) {
+    du = path_difference(out.frequencies, c.headings_deg, 3 * npts,
+                         [](const ResponseFrequency& r, int h, int i, int pth) {
+                           return (pth == 0 ? r.fluid : r.structure).displacement(i, h);
+                         });
+    ds = path_difference(out.frequencies, c.headings_deg, kStressComponents * npts,
+                         [](const ResponseFrequency& r, int h, int i, int pth) {
+                           return (pth == 0 ? r.fluid : r.structure).stress(i, h);
+                         });
+  }
+
+  std::vector<std::string> mode_names;
+  const nlohmann::json& types =
+      m.summary.contains("mode_types") ? m.summary["mode_types"] : nlohmann::json::array();
+  for (int j = 0; j < nm; ++j)
+    mode_names.push_back(j < nr && nr == 6 ? std::string(kRigidNames[j])
+                         : j < static_cast<int>(types.size())
+                             ? types[static_cast<std::size_t>(j)].get<std::string>()
+                             : m.modes.kind[static_cast<std::size_t>(j)]);
+
+  // Wet natural frequencies from the fluid path's added mass (periods sorted by frequency).
+  watch = Stopwatch();
+  nlohmann::json wet = nlohmann::json::array();
+  CsvTable wet_table({"mode", "type", "dry_hz", "wet_hz", "wet_hz_pressure_part_only", "converged",
+                      "outside_table"});
+  {
+    std::vector<const ResponseFrequency*> solved;
+    for (const auto& r : out.frequencies)
+      if (r.solved) solved.push_back(&r);
+    std::sort(solved.begin(), solved.end(),
+              [](const auto* a, const auto* b) { return a->omega < b->omega; });
+    if (!solved.empty()) {
+      WetFrequencyInput wi;
+      wi.mass = in.mass;
+      wi.omega.resize(static_cast<Eigen::Index>(solved.size()));
+      for (std::size_t k = 0; k < solved.size(); ++k) {
+        wi.omega(static_cast<Eigen::Index>(k)) = solved[k]->omega;
+        wi.added_mass.push_back(solved[k]->fluid.added_mass);
+      }
+      wi.dry_omega = m.modes.omega;
+      WetFrequencyOptions wo;
+      wo.symmetry_tolerance = std::numeric_limits<double>::infinity();  // symmetric part of C
+      wi.stiffness = in.stiffness + in.restoring;
+      const std::vector<WetFrequency> with = wet_natural_frequencies(wi, wo);
+      std::vector<WetFrequency> without;
+      if (in.restoring_pressure_only.size() > 0) {
+        wi.stiffness = in.stiffness + in.restoring_pressure_only;
+        without = wet_natural_frequencies(wi, wo);
+      }
+      for (const WetFrequency& f : with) {
+        double w0 = -1;
+        for (const WetFrequency& g : without)
+          if (g.mode == f.mode && g.converged) w0 = g.wet_omega;
+        const std::string type = mode_names[static_cast<std::size_t>(f.mode)];
+        wet.push_back({{"mode", f.mode + 1},
+                       {"type", type},
+                       {"dry_hz", f.dry_omega / (2 * kPi)},
+                       {"wet_hz", f.wet_omega / (2 * kPi)},
+                       {"wet_hz_pressure_part_only",
+                        w0 > 0 ? nlohmann::json(w0 / (2 * kPi)) : nlohmann::json(nullptr)},
+                       {"converged", f.converged},
+                       {"outside_table", f.outside_table},
+                       {"mac", f.mac}});
+        wet_table.add_row({static_cast<long long>(f.mode + 1), type, f.dry_omega / (2 * kPi),
+                           f.wet_omega / (2 * kPi), w0 > 0 ? w0 / (2 * kPi) : 0.0,
+                           std::string(f.converged ? "yes" : "no"),
+                           std::string(f.outside_table ? "yes" : "no")});
+      }
+    }
+  }
+  wet_table.write(dir / "wet_frequencies.csv");
+  const double seconds_wet = watch.seconds();
   double work = 0, a_diff = 0, b_diff = 0;
   for (const auto& r : out.frequencies) {
     if (!r.solved) continue;
@@ -242,11 +362,6 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
         b_diff = std::max(b_diff, std::abs(r.structure.damping(i, j) - r.fluid.damping(i, j)) / sb);
       }
   }
-  std::vector<std::string> mode_names;
-  for (int j = 0; j < nm; ++j)
-    mode_names.push_back(j < nr && nr == 6 ? std::string(kRigidNames[j])
-                                           : m.modes.kind[static_cast<std::size_t>(j)]);
-
   nlohmann::json& s = out.summary;
   s["periods"] = static_cast<int>(c.periods.size());
   s["headings_deg"] = c.headings_deg;
@@ -255,12 +370,40 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   s["lid_panels"] = n_lid;
   s["symmetry"] = solver.symmetry_description();
   s["transfer"] = setup.summary;
+  s["wet_frequencies"] = wet;
+  s["output_points"] = nlohmann::json::array();
+  for (const RecoveryPoint& p : recovery.points)
+    s["output_points"].push_back(
+        {{"name", p.name},
+         {"node", p.node + 1},
+         {"distance_m", p.distance},
+         {"elements_averaged", static_cast<long long>(p.elements.size())}});
+  // Peaks of the normal coordinates over periods and headings (fluid path).
+  s["peaks"] = nlohmann::json::array();
+  for (int j = 0; j < nm; ++j) {
+    double peak = 0, at_t = 0, at_h = 0;
+    for (const auto& r : out.frequencies)
+      if (r.solved)
+        for (int h = 0; h < nh; ++h)
+          if (std::abs(r.fluid.response(j, h)) > peak) {
+            peak = std::abs(r.fluid.response(j, h));
+            at_t = r.period;
+            at_h = c.headings_deg[static_cast<std::size_t>(h)];
+          }
+    s["peaks"].push_back({{"mode", j + 1},
+                          {"abs", response_scale(j, nr) * peak},
+                          {"unit", response_unit(j, nr)},
+                          {"period_s", at_t},
+                          {"heading_deg", at_h}});
+  }
   s["failed_periods"] = nlohmann::json::array();
   for (const auto& f : failures)
     s["failed_periods"].push_back({{"period_s", f.period}, {"message", f.message}});
   s["path_difference"] = {
       {"normal_coordinates", dq.json("mode")},
       {"excitation", dx.json("mode")},
+      {"displacements", du.json("row")},
+      {"stresses", ds.json("row")},
       {"added_mass_over_diagonal", a_diff},
       {"damping_over_diagonal", b_diff},
       {"energy_mismatch_of_the_transfer", work},
@@ -277,7 +420,8 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
                    {"rankine_influence", seconds_rankine},
                    {"fluid", seconds_fluid},
                    {"pressure_transfer", seconds_transfer},
-                   {"motions", seconds_motion},
+                   {"motions_and_recovery", seconds_motion},
+                   {"wet_frequencies", seconds_wet},
                    {"write", seconds_write},
                    {"total", total.seconds()}};
   write_json(dir / "summary.json", s);

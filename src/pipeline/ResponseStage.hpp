@@ -13,8 +13,14 @@
 // structural_damping). Time dependence e^{-i omega t}, per unit wave amplitude; output phases are
 // leads over the incident wave elevation at the origin (value(t) = abs cos(omega t + phase)).
 //
-// Writes out_dir/response/: normal_coordinates.csv, coefficients.csv, excitation.csv and
-// summary.json (the path differences, the worst transfer checks, timings).
+// Recovery by modal superposition at the case's [[output.points]] (flexible cases): displacements
+// and stresses (ModalRecovery.hpp: s11/s22/s12 at the top and bottom fibres and the mid-surface,
+// s11 along the projection of global x). Wet natural frequencies from the fluid path's A(omega)
+// (WetFrequencies.hpp), with C and, when given, with C's pressure part alone.
+//
+// Writes out_dir/response/: normal_coordinates.csv, displacements.csv, stresses.csv,
+// coefficients.csv, excitation.csv, wet_frequencies.csv and summary.json (dry and wet
+// frequencies, the peaks, the path differences, the transfer checks, timings).
 #pragma once
 
 #include <Eigen/Core>
@@ -33,6 +39,9 @@ struct PathResult {
   Eigen::MatrixXd added_mass, damping;  // n_modes x n_modes
   Eigen::MatrixXcd excitation;          // n_modes x n_headings, per m of wave amplitude
   Eigen::MatrixXcd response;            // n_modes x n_headings, q per m of wave amplitude
+  // At the case's output points (flexible cases), per m of wave amplitude:
+  Eigen::MatrixXcd displacement;  // (3 n_points) x n_headings, ux uy uz (m/m)
+  Eigen::MatrixXcd stress;        // (9 n_points) x n_headings, Pa/m (ModalRecovery.hpp rows)
 };
 
 struct ResponseFrequency {
@@ -49,6 +58,8 @@ struct ResponseInput {
   Eigen::MatrixXd mass, stiffness;     // m and k (dry, modal), n_modes x n_modes
   Eigen::MatrixXd restoring;           // C (row = generalized force), n_modes x n_modes
   Eigen::MatrixXd structural_damping;  // B_s, n_modes x n_modes (zero when none)
+  // C without the geometric (or weight) part, for the wet frequencies without it; empty = none.
+  Eigen::MatrixXd restoring_pressure_only;
 };
 
 struct ResponseOutcome {

@@ -68,6 +68,26 @@ TEST(BargeResponse, EveryPeriodSolvedAndThePathsAgree) {
     EXPECT_LT(e.get<double>(), 1e-6);
 }
 
+// Recovery at the seed's output points and the wet natural frequencies (fluid-path A(omega)).
+TEST(BargeResponse, OutputPointsAndWetFrequencies) {
+  const BargeRun& r = barge_run();
+  const auto& d = r.response.summary["path_difference"];
+  EXPECT_LT(d["displacements"]["worst_relative"].get<double>(), 0.03);
+  EXPECT_LT(d["stresses"]["worst_relative"].get<double>(), 0.03);
+  ASSERT_EQ(r.response.summary["output_points"].size(), 3u);
+  for (const auto& p : r.response.summary["output_points"])
+    EXPECT_DOUBLE_EQ(p["distance_m"].get<double>(), 0.0);  // the points are mesh nodes
+  // Long head waves: the bottom at midship follows the wave (uz -> 1 m/m).
+  const auto& f = r.response.frequencies.back();
+  EXPECT_NEAR(std::abs(f.fluid.displacement(3 * 1 + 2, 0)), 1.0, 0.02);
+  int flexible = 0;
+  for (const auto& w : r.response.summary["wet_frequencies"]) {
+    EXPECT_TRUE(w["converged"].get<bool>()) << w.dump();
+    if (w["dry_hz"].get<double>() > 0) ++flexible;
+  }
+  EXPECT_EQ(flexible, 4);
+}
+
 // Head seas on a barge symmetric about y = 0: no sway, roll, yaw, twist or horizontal bending.
 TEST(BargeResponse, HeadSeasExciteOnlyTheSymmetricModes) {
   const BargeRun& r = barge_run();
