@@ -144,13 +144,18 @@ std::vector<LinearRelation> interface_relations(const SmoothingMesh& mesh,
                                  u(static_cast<Eigen::Index>(i), col));
         if (!r.terms.empty()) rel.push_back(r);
       }
-      continue;  // derivative pairs are not formed at collapsed points
     }
     for (std::size_t i = 0; i < m.size(); ++i)
       for (std::size_t k = i + 1; k < m.size(); ++k) {
         const BoundaryNode& a = *m[i];
         const BoundaryNode& c = *m[k];
-        if (std::abs(a.normal.dot(c.normal)) > 1 - 1e-9) {
+        // At a collapsed point the collapsed nodes share one gradient (above); a node of another
+        // patch that meets them there (a fold ending at the corner of a collapsed edge, e.g. the
+        // flexible cylinder's rim at the waterline) still has its tangential derivative matched
+        // to theirs along the common edge.
+        const bool collapsed = a.degenerate >= 0 || c.degenerate >= 0;
+        if (a.degenerate >= 0 && c.degenerate >= 0) continue;
+        if (!collapsed && std::abs(a.normal.dot(c.normal)) > 1 - 1e-9) {
           // Smooth join: theta_c = J_c^T J_a (J_a^T J_a)^-1 theta_a.
           const Eigen::Matrix2d g = a.j.transpose() * a.j;
           const Eigen::Matrix2d map = c.j.transpose() * a.j * g.inverse();

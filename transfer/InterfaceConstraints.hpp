@@ -12,7 +12,9 @@
 //    derivative along the collapsed parameter is zero (eq. 4.5 at r = 0) and the other
 //    derivatives are those of one gradient g in the tangent plane, theta_t,i = J_t,i . g
 //    (eqs. 4.3-4.4: opposite directions give opposite slopes), i.e. theta_t lies in the column
-//    space of [J_t,i . e1, J_t,i . e2].
+//    space of [J_t,i . e1, J_t,i . e2]; a node of another patch that meets a collapsed point
+//    along a fold (the flexible cylinder's rim at its waterline corners, where the segment ends'
+//    sides collapse) has its tangential derivative matched to the collapsed node on that edge.
 // Relations are pairwise and may be redundant; NodalConstraints resolves them.
 #pragma once
 
