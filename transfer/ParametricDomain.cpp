@@ -1,5 +1,6 @@
 #include "transfer/ParametricDomain.hpp"
 
+#include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "transfer/CylinderPatch.hpp"
 #include "transfer/PlanePatch.hpp"
 #include "transfer/PolarEndPatch.hpp"
+#include "transfer/SegmentEndPatch.hpp"
 #include "transfer/SpherePatch.hpp"
 #include "transfer/WigleyPatch.hpp"
 
@@ -114,6 +116,22 @@ ParametricDomain half_cylinder_domain(double length, double radius) {
                                               V2(-h, 0), V2(h, radius)));
   p.push_back(std::make_shared<PolarEndPatch>("end+x", Eigen::Vector3d(l, 0, 0), radius, 1,
                                               V2(-h, 0), V2(h, radius)));
+  return ParametricDomain(std::move(p));
+}
+
+ParametricDomain cylinder_segment_domain(double length, double radius, double draft) {
+  if (!(length > 0 && radius > 0 && draft > 0 && draft <= radius))
+    throw InputError("cylinder segment parametric domain",
+                     "needs positive length, radius and draft, with draft <= radius",
+                     "give 0 < draft <= radius (the axis at or above the waterline)");
+  const double zc = radius - draft, l = length / 2;
+  const double h = radius * std::acos(zc / radius);
+  const Eigen::Vector3d axis(0, 0, zc);
+  using V2 = Eigen::Vector2d;
+  std::vector<std::shared_ptr<const ParametricPatch>> p;
+  p.push_back(std::make_shared<CylinderPatch>("shell", axis, radius, V2(-l, -h), V2(l, h)));
+  p.push_back(std::make_shared<SegmentEndPatch>("end-x", axis, -l, radius, 0.0, -1));
+  p.push_back(std::make_shared<SegmentEndPatch>("end+x", axis, l, radius, 0.0, 1));
   return ParametricDomain(std::move(p));
 }
 

@@ -53,6 +53,14 @@ ParametricDomain box_domain(double length_x, double length_y, double draft);
 // wetted half z <= 0: "body" (x, R phi), phi in [-pi/2, pi/2], and the ends "end-x", "end+x"
 // (s = R phi, t = r), s in [-pi R/2, pi R/2], t in [0, R].
 ParametricDomain half_cylinder_domain(double length, double radius);
+// The seed's flexible half-cylinder (docs/CASES.md "cylinder"): a circular cylinder of radius R
+// along x, x in [-L/2, L/2], its axis z_c = R - draft above the waterline (0 < draft <= R); the
+// wetted part z <= 0 is the shell "shell" (x, R phi) over the wetted arc |phi| <= phi_w,
+// cos phi_w = z_c / R, and the two flat circular-segment ends "end-x", "end+x" (SegmentEndPatch:
+// s = R phi over the same arc, t in [0, draft] from the waterline down to the rim; the rim
+// t = draft is the shell's edge x = -+L/2, a fold; the sides s = +-R phi_w collapse onto the
+// waterline corners). draft = R gives the half-cylinder with vertical-line ends.
+ParametricDomain cylinder_segment_domain(double length, double radius, double draft);
 // Hemisphere z <= 0 of radius R centred at the origin: one patch "hemisphere", (R psi, R phi),
 // psi in [0, 2 pi], phi in [0, pi/2] (the pole at phi = 0, the waterline at phi = pi/2).
 ParametricDomain hemisphere_domain(double radius);

@@ -1,20 +1,236 @@
 #include "pipeline/CaseDomain.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <set>
+
 #include "core/Error.hpp"
+#include "pipeline/Format.hpp"
+#include "transfer/SpherePatch.hpp"
 
 namespace flexwave {
+namespace {
 
-ParametricDomain build_parametric_domain(const CaseSpec& c) {
+using detail::fmt;
+
+// One [[patches]] entry that a generator's wetted surface needs. Plane entries stand for the
+// unfolded box and carry no geometry; curved ones are checked against the generator's axis point
+// (origin), axis direction (any sign) and radius.
+struct NeededPatch {
+  std::string type;
+  std::vector<std::string> groups;
+  bool curved = false;
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> axis;  // absent: not checked (the sphere)
+  double radius = 0;
+};
+
+NeededPatch plane(std::vector<std::string> groups) {
+  NeededPatch n;
+  n.type = "plane";
+  n.groups = std::move(groups);
+  return n;
+}
+
+NeededPatch curved(std::string type, std::vector<std::string> groups, const Eigen::Vector3d& origin,
+                   std::optional<Eigen::Vector3d> axis, double radius) {
+  return {std::move(type), std::move(groups), true, origin, std::move(axis), radius};
+}
+
+struct GeneratorSurface {
+  std::vector<NeededPatch> patches;
+  ParametricDomain domain;
+};
+
+std::string vec(const Eigen::Vector3d& v) {
+  return "[" + fmt("%.10g", v.x()) + ", " + fmt("%.10g", v.y()) + ", " + fmt("%.10g", v.z()) + "]";
+}
+
+std::string quoted_list(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "\"" : ", \"") + x + "\"";
+  return "[" + s + "]";
+}
+
+// The [[patches]] tables that describe the generator's surface, as TOML on one line each.
+std::string needed_toml(const std::vector<NeededPatch>& needed) {
+  std::string s;
+  for (const NeededPatch& n : needed) {
+    s += "[[patches]] type = \"" + n.type + "\", groups = " + quoted_list(n.groups);
+    if (n.curved) {
+      s += ", origin = " + vec(n.origin);
+      if (n.axis) s += ", axis = " + vec(*n.axis);
+      s += ", radius = " + fmt("%.10g", n.radius);
+    }
+    s += "; ";
+  }
+  return s;
+}
+
+GeneratorSurface generator_surface(const CaseSpec& c) {
   const MeshSource& s = c.structure;
   const auto param = [&](const char* key) { return s.parameters.at(key); };
   const std::string& g = s.generator;
-  if (g == "barge" || g == "box") return box_domain(param("length"), param("beam"), param("draft"));
-  if (g == "halfcylinder") return half_cylinder_domain(param("length"), param("radius"));
-  if (g == "hemisphere") return hemisphere_domain(param("radius"));
+  const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
+  if (g == "barge")
+    return {{plane({"bottom", "side", "end"})},
+            box_domain(param("length"), param("beam"), param("draft"))};
+  if (g == "box")
+    return {{plane({"bottom", "side_xpos", "side_xneg", "side_ypos", "side_yneg"})},
+            box_domain(param("length"), param("beam"), param("draft"))};
+  if (g == "halfcylinder") {
+    const double r = param("radius");
+    return {{curved("cylinder", {"body"}, Eigen::Vector3d::Zero(), ex, r),
+             curved("polar", {"end"}, Eigen::Vector3d::Zero(), ex, r)},
+            half_cylinder_domain(param("length"), r)};
+  }
+  if (g == "cylinder") {
+    const double r = param("radius"), d = param("draft");
+    const Eigen::Vector3d axis_point(0, 0, r - d);
+    return {{curved("cylinder", {"shell"}, axis_point, ex, r),
+             curved("polar", {"end"}, axis_point, ex, r)},
+            cylinder_segment_domain(param("length"), r, d)};
+  }
+  if (g == "hemisphere") {
+    const double r = param("radius");
+    return {{curved("sphere", {"hemisphere"}, Eigen::Vector3d::Zero(), std::nullopt, r)},
+            hemisphere_domain(r)};
+  }
   throw InputError(c.file.string(),
-                   "no parametric description of the wetted surface for the structure '" +
-                       (g.empty() ? s.file.string() : g) + "'",
-                   "the transfer supports the barge, box, half-cylinder and hemisphere generators");
+                   "no parametric description of the wetted surface for the generator '" + g + "'",
+                   "the transfer supports the barge, box, cylinder, halfcylinder and hemisphere "
+                   "generators");
+}
+
+// The case's [[patches]] against what the generator needs: the same types, each wetted group
+// under the right type exactly once, curved patches on the generator's axis and radius.
+void check_patches(const CaseSpec& c, const std::vector<NeededPatch>& needed) {
+  const std::string& g = c.structure.generator;
+  const std::string fix = "describe the '" + g + "' structure's wetted surface by " +
+                          needed_toml(needed) +
+                          "or remove the [[patches]] tables to use the generator's default";
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < c.patches.size(); ++i) {
+    const PatchSpec& p = c.patches[i];
+    const std::string where = c.file.string() + ", [[patches]] entry " + std::to_string(i + 1);
+    std::vector<const NeededPatch*> same;
+    for (const NeededPatch& n : needed)
+      if (n.type == p.type) same.push_back(&n);
+    if (same.empty())
+      throw InputError(
+          where, "has type '" + p.type + "', which the '" + g + "' structure does not have", fix);
+    for (const std::string& grp : p.groups) {
+      const NeededPatch* owner = nullptr;
+      for (const NeededPatch& n : needed)
+        if (std::find(n.groups.begin(), n.groups.end(), grp) != n.groups.end()) owner = &n;
+      if (!owner)
+        throw InputError(
+            where, "group '" + grp + "' is not a wetted group of the '" + g + "' structure", fix);
+      if (owner->type != p.type)
+        throw InputError(where,
+                         "puts group '" + grp + "' on a '" + p.type + "' patch; on the '" + g +
+                             "' structure it is a '" + owner->type + "' patch",
+                         fix);
+      if (!seen.insert(grp).second)
+        throw InputError(where, "repeats group '" + grp + "', already covered by another entry",
+                         fix);
+    }
+    const NeededPatch& n = *same.front();
+    if (!n.curved) continue;
+    const double tol = 1e-6 * n.radius;
+    if (std::abs(p.radius - n.radius) > tol)
+      throw InputError(where,
+                       "radius " + fmt("%.10g", p.radius) + " m differs from the '" + g +
+                           "' structure's " + fmt("%.10g", n.radius) + " m",
+                       fix);
+    // The axis point may be any point of the axis: compare the offset across the axis.
+    Eigen::Vector3d off = p.origin - n.origin;
+    if (n.axis) off -= off.dot(*n.axis) * *n.axis;
+    if (off.norm() > tol)
+      throw InputError(where,
+                       "origin " + vec(p.origin) + " is not on the '" + g + "' structure's " +
+                           (n.axis ? "axis through " : "centre ") + vec(n.origin),
+                       fix);
+    if (n.axis && std::abs(std::abs(p.axis.dot(*n.axis)) - 1) > 1e-9)
+      throw InputError(
+          where, "axis " + vec(p.axis) + " is not the '" + g + "' structure's axis " + vec(*n.axis),
+          fix);
+  }
+  for (const NeededPatch& n : needed)
+    for (const std::string& grp : n.groups)
+      if (!seen.count(grp))
+        throw InputError(c.file.string() + ", [[patches]]",
+                         "no entry covers the '" + g + "' structure's wetted group '" + grp +
+                             "' (a '" + n.type + "' patch)",
+                         fix);
+}
+
+// A structure read from a mesh file: the domain from [[patches]] alone. Only a sphere entry
+// carries all it needs (centre and radius: the wetted cap below z = 0); the others would need
+// extents that the case format does not have.
+ParametricDomain domain_from_patches(const CaseSpec& c) {
+  const std::string what = "the structure's mesh file " + c.structure.file.string();
+  if (c.patches.empty())
+    throw InputError(c.file.string(),
+                     "has no [[patches]], and " + what +
+                         " comes with no parametric description of its wetted surface",
+                     "add [[patches]] describing the wetted surface (docs/CASE_FORMAT.md)");
+  for (std::size_t i = 0; i < c.patches.size(); ++i) {
+    const PatchSpec& p = c.patches[i];
+    const std::string where = c.file.string() + ", [[patches]] entry " + std::to_string(i + 1);
+    std::string missing;
+    if (p.type == "plane")
+      missing =
+          "the box's length, beam and draft (a plane patch is a box face unfolded about the "
+          "bottom, and [[patches]] gives no face bounds)";
+    else if (p.type == "cylinder")
+      missing = "the cylinder's length (x range) and the angular range of its wetted arc";
+    else if (p.type == "polar")
+      missing = "the end's axial position (x of the end plane) and its angular and radial ranges";
+    else if (p.type == "wigley")
+      missing = "the hull's length, beam and draft";
+    if (!missing.empty())
+      throw InputError(where,
+                       "a '" + p.type + "' patch of " + what + " needs " + missing +
+                           ", which [[patches]] (type, groups, origin, axis, radius) cannot give",
+                       "use the structure generator of this geometry ([structure] generator = "
+                       "\"barge\", \"box\", \"cylinder\", \"halfcylinder\" or \"hemisphere\"), or "
+                       "describe the body by a sphere patch");
+  }
+  if (c.patches.size() != 1)
+    throw InputError(c.file.string() + ", [[patches]]",
+                     "has " + std::to_string(c.patches.size()) +
+                         " sphere entries; one sphere patch describes the whole wetted cap",
+                     "give one [[patches]] entry of type \"sphere\" listing every wetted group");
+  const PatchSpec& p = c.patches.front();
+  const std::string where = c.file.string() + ", [[patches]] entry 1";
+  if (std::abs(std::abs(p.axis.z()) - 1) > 1e-9)
+    throw InputError(where, "a sphere patch's axis " + vec(p.axis) + " is not vertical",
+                     "give axis = [0, 0, 1] (the pole at the bottom) or leave it out");
+  if (!(std::abs(p.origin.z()) < p.radius))
+    throw InputError(where,
+                     "the sphere of centre " + vec(p.origin) + " and radius " +
+                         fmt("%.10g", p.radius) + " m does not cross the waterline z = 0",
+                     "give the sphere's centre and radius");
+  const double pi = std::numbers::pi;
+  const double wet = std::acos(p.origin.z() / p.radius);  // the waterline's angle from the pole
+  std::vector<std::shared_ptr<const ParametricPatch>> patches;
+  patches.push_back(std::make_shared<SpherePatch>(
+      p.groups.empty() ? std::string("sphere") : p.groups.front(), p.origin, p.radius,
+      Eigen::Vector2d(0, 0), Eigen::Vector2d(2 * pi * p.radius, wet * p.radius)));
+  return ParametricDomain(std::move(patches));
+}
+
+}  // namespace
+
+ParametricDomain build_parametric_domain(const CaseSpec& c) {
+  if (c.structure.generator.empty()) return domain_from_patches(c);
+  GeneratorSurface s = generator_surface(c);
+  if (!c.patches.empty()) check_patches(c, s.patches);
+  return std::move(s.domain);
 }
 
 }  // namespace flexwave

@@ -8,8 +8,21 @@
 
 namespace flexwave {
 
-// Throws InputError naming the case file when the case's patches do not describe a surface the
-// program can build (the fix: the patch types of docs/CASES.md for the generator).
+// From the structure generator's dimensions:
+//   barge, box     box_domain (one "plane" entry: groups bottom, side, end / bottom, side_xpos,
+//                  side_xneg, side_ypos, side_yneg)
+//   halfcylinder   half_cylinder_domain ("cylinder" groups body, "polar" groups end; origin on the
+//                  axis (0, 0, 0), axis x, radius R)
+//   cylinder       cylinder_segment_domain ("cylinder" groups shell, "polar" groups end; origin on
+//                  the axis (0, 0, R - draft), axis x, radius R; "polar" stands for the segment
+//                  ends parametrised by the rim angle, SegmentEndPatch)
+//   hemisphere     hemisphere_domain ("sphere" groups hemisphere, origin (0, 0, 0), radius R)
+// The case's [[patches]] must agree with that list (types, each wetted group once under its type,
+// origin on the axis, axis of either sign, radius to 1e-6 R); none = the generator's default.
+// A structure read from a mesh file is described by its [[patches]] alone: one "sphere" entry
+// (vertical axis, centre within R of the waterline) gives the wetted cap below z = 0; the other
+// types need extents that a [[patches]] entry does not carry. Every failure is an InputError
+// naming the case file, the entry and the fix.
 ParametricDomain build_parametric_domain(const CaseSpec& c);
 
 }  // namespace flexwave

@@ -13,6 +13,9 @@
 #include "core/generators/BoxGenerator.hpp"
 #include "core/generators/HalfCylinderGenerator.hpp"
 #include "core/generators/HemisphereGenerator.hpp"
+#include "io/CaseReader.hpp"
+#include "pipeline/CaseDomain.hpp"
+#include "pipeline/CaseModels.hpp"
 #include "support/TestSupport.hpp"
 #include "transfer/NodalConstraints.hpp"
 #include "transfer/PlanePatch.hpp"
@@ -463,6 +466,176 @@ TEST(SmoothingTransfer, WigleyKeelAndStemContinuity) {
   const Eigen::VectorXd at = evaluation_matrix(mesh, dom.locate(pts, 1e-6, "p")) * d;
   const Eigen::VectorXd ref = smooth_field(pts, 10);
   EXPECT_LT((at - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff(), 1e-2);
+}
+
+}  // namespace
+}  // namespace flexwave
+
+namespace flexwave {
+namespace {
+
+// The flexible cylinder of cases/cylinder (docs/CASES.md): axis 1.7069 m above the water, wetted
+// circular-segment shell and ends (cylinder_segment_domain). The structural nodes on the wetted
+// surface: the nodes of the shell and end elements at z <= 0 (the generator cuts at z = 0).
+struct CylinderCase {
+  CaseSpec spec;
+  SurfaceMesh structure;
+  Eigen::MatrixX3d wet_nodes;
+  int wet_elements = 0;
+};
+
+CylinderCase cylinder_case(double element_size = 0) {
+  CylinderCase c;
+  c.spec = read_case(test::source_dir() / "cases" / "cylinder" / "case.toml");
+  if (element_size > 0) c.spec.structure_element_size = element_size;
+  c.structure = build_structural_mesh(c.spec);
+  const int shell = c.structure.group_index("shell"), end = c.structure.group_index("end");
+  std::vector<bool> wet(static_cast<std::size_t>(c.structure.node_count()), false);
+  for (const MeshElement& e : c.structure.elements) {
+    if (e.group != shell && e.group != end) continue;
+    bool below = true;
+    for (int k = 0; k < e.node_count(); ++k)
+      below = below && c.structure.nodes(e.nodes[static_cast<std::size_t>(k)], 2) <= 1e-9;
+    if (!below) continue;
+    ++c.wet_elements;
+    for (int k = 0; k < e.node_count(); ++k) wet[static_cast<std::size_t>(e.nodes[k])] = true;
+  }
+  std::vector<int> idx;
+  for (int n = 0; n < c.structure.node_count(); ++n)
+    if (wet[static_cast<std::size_t>(n)]) idx.push_back(n);
+  c.wet_nodes.resize(static_cast<Eigen::Index>(idx.size()), 3);
+  for (std::size_t q = 0; q < idx.size(); ++q)
+    c.wet_nodes.row(static_cast<Eigen::Index>(q)) = c.structure.nodes.row(idx[q]);
+  return c;
+}
+
+// Displacement transfer on the flexible cylinder with the case's smoothing penalties (alpha = 100,
+// beta = 1e-7): the six rigid modes and a smooth field from the structural mesh's wetted nodes
+// (element size 0.3048 m) to the fluid meshes' centroids and vertices (panel size 0.3048 and
+// 0.6096 m), on the 1-to-1 smoothing mesh; and from a structure twice as coarse, for the rate.
+// Errors against the fields at the points' projections on the patches (the faceting of the fluid
+// mesh is a geometric matter, printed). Translations are constants, which the SEA space holds
+// exactly: what remains is round-off, eps / rcond with the case's penalties' rcond ~ 2e-10. The
+// rotations' y and z components are sin and cos of s / R on the shell, reproduced to the
+// interpolation error of the quadratic-complete element (h / R = 0.08): the bounds are about twice
+// the values measured (2.3e-5 R and 1.4e-5 R; smooth field 1.8e-4 and 1.4e-4), and the observed
+// rate between the two structures (2.7 for the rotations, 2.5 for the smooth field) must stay
+// above 2.
+TEST(SmoothingTransfer, FlexibleCylinderRigidModesAndSmoothField) {
+  const CylinderCase cc = cylinder_case();
+  const ParametricDomain dom = build_parametric_domain(cc.spec);
+  const double r = cc.spec.structure.parameters.at("radius");
+  SmoothingTransferOptions o;
+  o.smoothing.alpha = cc.spec.smoothing.displacement_alpha;
+  o.smoothing.beta = cc.spec.smoothing.displacement_beta;
+  struct Row {
+    double element, panel, size, translation, rotation, smooth, faceting;
+  };
+  std::vector<Row> rows;
+  for (const auto& [element, panel] :
+       {std::pair{0.3048, 0.3048}, std::pair{0.3048, 0.6096}, std::pair{0.6096, 0.6096}}) {
+    const CylinderCase sc = cylinder_case(element);
+    CaseSpec fs = cc.spec;
+    fs.fluid_panel_size = panel;
+    const Eigen::MatrixX3d targets = fluid_transfer_points(build_fluid_mesh(fs));
+    const double size = smoothing_size_for_ratio(dom, sc.wet_elements, 1.0);
+    const SmoothingTransfer tr(SmoothingMesh(dom, grids_for_size(dom, size)), sc.wet_nodes, targets,
+                               o);
+    // Every fluid point located (else the constructor throws), within the faceting's sag of
+    // the panel's chord on R, h^2 / (8 R), and without distance warnings.
+    EXPECT_EQ(tr.targets().size(), targets.rows());
+    EXPECT_LT(tr.summary().max_target_distance, panel * panel / (8 * r) * 1.01);
+    EXPECT_LT(tr.summary().max_source_distance, 1e-9);
+    EXPECT_TRUE(tr.summary().warnings.empty()) << tr.summary().text();
+    Eigen::MatrixX3d on(targets.rows(), 3);
+    for (Eigen::Index q = 0; q < targets.rows(); ++q)
+      on.row(q) = dom.patch(tr.targets().patch[static_cast<std::size_t>(q)])
+                      .point(tr.targets().uv[static_cast<std::size_t>(q)])
+                      .transpose();
+    Eigen::MatrixXd src(sc.wet_nodes.rows(), 19), exact(targets.rows(), 19);
+    src << rigid_fields(sc.wet_nodes), smooth_field(sc.wet_nodes, r);
+    exact << rigid_fields(on), smooth_field(on, r);
+    const Eigen::MatrixXd err = (tr.apply(src) - exact).cwiseAbs();
+    const Row row{element,
+                  panel,
+                  size,
+                  err.leftCols(9).maxCoeff(),
+                  err.middleCols(9, 9).maxCoeff() / r,
+                  err.col(18).maxCoeff() / exact.col(18).cwiseAbs().maxCoeff(),
+                  (rigid_fields(targets) - rigid_fields(on)).cwiseAbs().maxCoeff() / r};
+    rows.push_back(row);
+    std::printf(
+        "cylinder: structure %.4f m, panels %.4f m, smoothing h = %.4f m (%d elements, rcond "
+        "%.1e): translations %.2e m, rotations %.2e R, smooth field %.2e; faceting (rotations "
+        "at the points) %.2e R\n",
+        element, panel, size, tr.system().mesh().element_count(), tr.summary().smoothing.rcond,
+        row.translation, row.rotation, row.smooth, row.faceting);
+  }
+  for (const Row& row : rows) EXPECT_LT(row.translation, 1e-7);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(rows[static_cast<std::size_t>(i)].rotation, 5e-5);
+    EXPECT_LT(rows[static_cast<std::size_t>(i)].smooth, 4e-4);
+  }
+  const double rate_rot =
+      test::observed_rate(rows[2].size, rows[2].rotation, rows[1].size, rows[1].rotation);
+  const double rate_smooth =
+      test::observed_rate(rows[2].size, rows[2].smooth, rows[1].size, rows[1].smooth);
+  std::printf("cylinder: observed rates, rotations %.2f, smooth field %.2f\n", rate_rot,
+              rate_smooth);
+  EXPECT_GT(rate_rot, 2.0);
+  EXPECT_GT(rate_smooth, 2.0);
+}
+
+// The folds between the shell and the segment ends (rims) and the collapsed corners at the
+// waterline, found by InterfaceConstraints from the geometry: counted, and the smoothed field's
+// value and tangential derivative continuous across the rims, one value and zero t-derivative
+// along the collapsed edges.
+TEST(SmoothingTransfer, FlexibleCylinderRimsAndWaterlineCorners) {
+  const CylinderCase cc = cylinder_case();
+  const ParametricDomain dom = build_parametric_domain(cc.spec);
+  const double r = cc.spec.structure.parameters.at("radius");
+  const std::vector<PatchGrid> grids = grids_for_size(dom, 0.3048);
+  const SmoothingMesh mesh(dom, grids);
+  const SmoothingSystem sys(mesh, dom.locate(cc.wet_nodes, 1e-6, "node"), {100.0, 1e-7, {}});
+  const int ns = grids[0].nv, nt = grids[1].nv;
+  ASSERT_EQ(grids[1].nu, ns);
+  const InterfaceReport& rep = sys.summary().interface;
+  // Each rim: ns + 1 points, one cylinder node and one end node each, one fold relation (the
+  // shared tangent), the two at the waterline corners included; the 4 corners collapse the ends'
+  // sides (nt + 1 nodes each).
+  EXPECT_EQ(rep.fold_pairs, 2 * (ns + 1));
+  EXPECT_EQ(rep.clusters, 2 * (ns - 1) + 4);
+  EXPECT_EQ(rep.degenerate_nodes, 4 * (nt + 1));
+  EXPECT_EQ(rep.smooth_pairs, 0);
+  EXPECT_LT(sys.summary().max_constraint_residual, 1e-12);
+  const Eigen::VectorXd d = sys.smooth(smooth_field(cc.wet_nodes, r));
+  const ParametricPatch& shell = dom.patch(0);
+  const double sw = shell.upper().y(), l = shell.upper().x(), depth = dom.patch(1).upper().y();
+  double jv = 0, jt = 0, jc = 0;
+  for (int end = 1; end <= 2; ++end) {
+    const double x = end == 1 ? -l : l;
+    for (int k = 0; k < 60; ++k) {
+      const double s = -sw + 2 * sw * (k + 0.5) / 60;
+      const FieldAt fc = field_at(mesh, d, 0, {x, s}), fe = field_at(mesh, d, end, {s, depth});
+      jv = std::max(jv, std::abs(fc.p - fe.p));
+      // d/ds along the rim on both patches (R phi on both).
+      jt = std::max(
+          {jt, std::abs(fc.grad.y() - fe.grad.x()), std::abs(fc.theta.y() - fe.theta.x())});
+    }
+    // Collapsed sides s = +-sw: the shell's corner value everywhere, theta_t = 0.
+    for (const double side : {-sw, sw}) {
+      const double pc = field_at(mesh, d, 0, {x, side}).p;
+      for (int k = 0; k <= 10; ++k) {
+        const FieldAt f = field_at(mesh, d, end, {side, depth * k / 10});
+        jc = std::max({jc, std::abs(f.p - pc), std::abs(f.theta.y())});
+      }
+    }
+  }
+  std::printf("flexible cylinder: rim jumps value %.1e, tangential %.1e; corners %.1e\n", jv, jt,
+              jc);
+  EXPECT_LT(jv, 1e-8);
+  EXPECT_LT(jt, 1e-8);
+  EXPECT_LT(jc, 1e-8);
 }
 
 }  // namespace
