@@ -46,7 +46,14 @@ struct GeneratorSurface {
 };
 
 std::string vec(const Eigen::Vector3d& v) {
-  return "[" + fmt("%.10g", v.x()) + ", " + fmt("%.10g", v.y()) + ", " + fmt("%.10g", v.z()) + "]";
+  std::string s("[");  // appended, not "[" + ...: GCC 12's -Wrestrict false positive
+  s += fmt("%.10g", v.x());
+  s += ", ";
+  s += fmt("%.10g", v.y());
+  s += ", ";
+  s += fmt("%.10g", v.z());
+  s += "]";
+  return s;
 }
 
 std::string quoted_list(const std::vector<std::string>& v) {
