@@ -126,3 +126,12 @@ add_test(NAME e2e.hydro_hemisphere_plots
   COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere/plots/rao_heave.svg)
 set_tests_properties(e2e.hydro_hemisphere_plots PROPERTIES LABELS "e2e;hydro;render"
   DEPENDS e2e.hydro_hemisphere PASS_REGULAR_EXPRESSION "<svg[^>]*width=\"900pt\"")
+# `flexwave run` on a rigid case through the command line: the response tables of both paths.
+add_test(NAME e2e.run_box
+  COMMAND flexwave run ${CMAKE_SOURCE_DIR}/cases/box --quiet --out ${CMAKE_BINARY_DIR}/test-out/box-run)
+set_tests_properties(e2e.run_box PROPERTIES LABELS "e2e" TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "results in")
+add_test(NAME e2e.run_box_outputs
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-run/response
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_response.cmake)
+set_tests_properties(e2e.run_box_outputs PROPERTIES LABELS "e2e" DEPENDS e2e.run_box)

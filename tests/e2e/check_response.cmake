@@ -1,0 +1,22 @@
+# The response tables of `flexwave run` exist with their headers, and summary.json names the
+# path differences.
+foreach(f normal_coordinates.csv coefficients.csv excitation.csv wet_frequencies.csv summary.json)
+  if(NOT EXISTS ${DIR}/${f})
+    message(FATAL_ERROR "missing ${DIR}/${f}")
+  endif()
+endforeach()
+file(STRINGS ${DIR}/normal_coordinates.csv lines)
+list(GET lines 0 header)
+if(NOT header STREQUAL "path,period_s,heading_deg,mode,abs,phase_deg,unit")
+  message(FATAL_ERROR "normal_coordinates.csv header: ${header}")
+endif()
+list(LENGTH lines n)
+# box case: 13 periods x 3 headings x 6 modes x 2 paths + header
+if(NOT n EQUAL 469)
+  message(FATAL_ERROR "normal_coordinates.csv has ${n} lines, expected 469")
+endif()
+file(READ ${DIR}/summary.json summary)
+string(JSON worst GET "${summary}" path_difference normal_coordinates worst_relative)
+if(worst GREATER 0.02)
+  message(FATAL_ERROR "fluid vs structural path differ by ${worst} (limit 0.02)")
+endif()
