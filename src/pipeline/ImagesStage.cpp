@@ -1,6 +1,7 @@
 #include "pipeline/ImagesStage.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <complex>
 #include <cstdio>
 #include <numbers>
@@ -116,6 +117,106 @@ std::vector<std::filesystem::path> write_rao_plots(const CaseSpec& c,
     files.push_back(base.string() + ".svg");
   }
   log.info("plots", std::to_string(files.size()) + " RAO plots in " + (out_dir / "plots").string());
+  return files;
+}
+
+namespace {
+
+// One quantity against period on both paths: value(frequency, heading, path) per m of wave.
+template <class Value>
+std::vector<std::filesystem::path> path_plot(const CaseSpec& c, const ResponseOutcome& r,
+                                             const std::string& title, const std::string& y_label,
+                                             double scale, Value value,
+                                             const std::filesystem::path& base) {
+  std::vector<const ResponseFrequency*> f;
+  for (const auto& x : r.frequencies)
+    if (x.solved) f.push_back(&x);
+  std::sort(f.begin(), f.end(), [](auto* a, auto* b) { return a->period < b->period; });
+  if (f.empty() || c.headings_deg.empty()) return {};
+  double largest = 0;
+  for (const auto* x : f)
+    for (std::size_t h = 0; h < c.headings_deg.size(); ++h)
+      largest = std::max(largest, std::abs(value(*x, static_cast<int>(h), 0)));
+  if (largest < 1e-12) return {};  // zero at every period and heading (symmetry)
+  PlotAxes mag;
+  mag.x_label = "wave period T (s)";
+  mag.y_label = y_label;
+  for (std::size_t h = 0; h < c.headings_deg.size(); ++h)
+    for (int path = 0; path < 2; ++path) {
+      PlotSeries s;
+      char label[80];
+      std::snprintf(label, sizeof label, "%g deg, %s path", c.headings_deg[h],
+                    path == 0 ? "fluid" : "structural");
+      s.label = label;
+      s.color = static_cast<int>(h);
+      s.style = path == 0 ? LineStyle::solid : LineStyle::dashed;
+      s.markers = path == 1;
+      for (const auto* x : f) {
+        s.x.push_back(x->period);
+        s.y.push_back(scale * std::abs(value(*x, static_cast<int>(h), path)));
+      }
+      mag.series.push_back(std::move(s));
+    }
+  PlotOptions po;
+  po.title = c.name + ": " + title;
+  po.caption = "per m of wave amplitude; solid: fluid path, dashed with markers: structural path";
+  write_plot_png({mag}, po, base.string() + ".png");
+  write_plot_svg({mag}, po, base.string() + ".svg");
+  return {base.string() + ".png", base.string() + ".svg"};
+}
+
+std::string file_token(std::string s) {
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> write_response_plots(const CaseSpec& c, const ResponseOutcome& r,
+                                                        const std::vector<std::string>& names,
+                                                        const std::filesystem::path& out_dir,
+                                                        Log& log) {
+  std::vector<std::filesystem::path> files;
+  const auto add = [&](std::vector<std::filesystem::path> more) {
+    files.insert(files.end(), more.begin(), more.end());
+  };
+  const std::filesystem::path dir = out_dir / "plots";
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    const bool rot = j >= 3 && j < 6;
+    char num[24];
+    std::snprintf(num, sizeof num, "%02zu", j + 1);
+    add(path_plot(
+        c, r, "mode " + std::string(num) + " " + names[j] + ", normal coordinate",
+        std::string("|q") + num + "| / A (" + (rot ? "deg/m" : "m/m") + ")",
+        rot ? 180.0 / std::numbers::pi : 1.0,
+        [j](const ResponseFrequency& f, int h, int p) {
+          return (p == 0 ? f.fluid : f.structure).response(static_cast<Eigen::Index>(j), h);
+        },
+        dir / ("response_mode_" + std::string(num))));
+  }
+  for (std::size_t pt = 0; pt < c.output_points.size(); ++pt) {
+    if (r.frequencies.empty() || !r.frequencies.front().solved ||
+        r.frequencies.front().fluid.displacement.rows() == 0)
+      break;
+    const std::string& name = c.output_points[pt].name;
+    const Eigen::Index uz = static_cast<Eigen::Index>(3 * pt + 2);
+    add(path_plot(
+        c, r, "vertical displacement at " + name, "|uz| / A (m/m)", 1.0,
+        [uz](const ResponseFrequency& f, int h, int p) {
+          return (p == 0 ? f.fluid : f.structure).displacement(uz, h);
+        },
+        dir / ("response_uz_" + file_token(name))));
+    const Eigen::Index s11 = static_cast<Eigen::Index>(9 * pt + 3);  // s11_bottom
+    add(path_plot(
+        c, r, "s11 at the bottom fibre at " + name, "|s11| / A (kPa/m)", 1e-3,
+        [s11](const ResponseFrequency& f, int h, int p) {
+          return (p == 0 ? f.fluid : f.structure).stress(s11, h);
+        },
+        dir / ("response_s11_" + file_token(name))));
+  }
+  log.info("plots",
+           std::to_string(files.size() / 2) + " response plots (PNG and SVG) in " + dir.string());
   return files;
 }
 

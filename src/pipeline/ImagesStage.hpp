@@ -3,7 +3,11 @@
 //    coloured by |displacement| (the seed's figures 5.2-5.3 and 5.9-5.10, structural half),
 //    out_dir/images/mode_NN.png;
 //  * rigid-body RAOs (`flexwave hydro`): magnitude and phase of each of the six modes against
-//    period, one curve per heading, out_dir/plots/rao_<mode>.png and .svg.
+//    period, one curve per heading, out_dir/plots/rao_<mode>.png and .svg;
+//  * the hydroelastic response (`flexwave run`): each mode's normal coordinate, the vertical
+//    displacement and the bottom-fibre s11 at each output point against period, one colour per
+//    heading, fluid path solid and structural path dashed with markers (the seed's figures
+//    5.5-5.7 and 5.12-5.14), out_dir/plots/response_*.png and .svg.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +17,7 @@
 #include "core/CaseSpec.hpp"
 #include "core/Log.hpp"
 #include "pipeline/ModesStage.hpp"
+#include "pipeline/ResponseStage.hpp"
 
 namespace flexwave {
 
@@ -33,5 +38,11 @@ std::vector<std::filesystem::path> write_rao_plots(const CaseSpec& c,
                                                    const std::vector<double>& periods,
                                                    const std::vector<Eigen::MatrixXcd>& motions,
                                                    const std::filesystem::path& out_dir, Log& log);
+
+// names: one per mode (surge .. yaw, then the flexible modes' types). Returns the files written.
+std::vector<std::filesystem::path> write_response_plots(const CaseSpec& c, const ResponseOutcome& r,
+                                                        const std::vector<std::string>& names,
+                                                        const std::filesystem::path& out_dir,
+                                                        Log& log);
 
 }  // namespace flexwave

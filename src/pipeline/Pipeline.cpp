@@ -48,6 +48,7 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
   ModesOutcome m = run_modes_stage(c, dir, log);
   const bool run = std::string(command) == "run";
   nlohmann::json hydrostatics, response;
+  std::vector<std::filesystem::path> plots;
   if (run && !c.periods.empty()) {
     // The hydrostatic stiffness (flexible: stage 5; rigid: the classical matrix), then the
     // response on both paths.
@@ -76,7 +77,10 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
     for (Eigen::Index j = m.modes.rigid_modes; j < n && !z.empty(); ++j)
       zeta(j) = z.size() == 1 ? z[0] : z[static_cast<std::size_t>(j - m.modes.rigid_modes)];
     in.structural_damping = modal_structural_damping(in.mass, m.modes.omega, zeta);
-    response = run_response_stage(c, m, in, dir, log).summary;
+    const ResponseOutcome r = run_response_stage(c, m, in, dir, log);
+    response = r.summary;
+    plots =
+        write_response_plots(c, r, r.summary["modes"].get<std::vector<std::string>>(), dir, log);
   }
   // `run` also draws the default images (so far: the dry mode shapes).
   std::vector<std::filesystem::path> images;
@@ -112,6 +116,23 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
                 two_pi / m.modes.omega(j),
                 types[static_cast<std::size_t>(j)].get<std::string>().c_str());
   for (const auto& f : images) std::printf("   image %s\n", f.string().c_str());
+  if (!plots.empty())
+    std::printf("   %zu response plots in %s\n", plots.size() / 2,
+                (dir / "plots").string().c_str());
+  if (!response.is_null()) {
+    const auto& d = response["path_difference"];
+    std::printf(
+        "   fluid vs structural path (worst above 5 %% of the peak): normal coordinates "
+        "%.2f %%, displacements %.2f %%, stresses %.2f %%\n",
+        100 * d["normal_coordinates"]["worst_relative"].get<double>(),
+        100 * d["displacements"]["worst_relative"].get<double>(),
+        100 * d["stresses"]["worst_relative"].get<double>());
+    for (const auto& w : response["wet_frequencies"])
+      if (w["dry_hz"].get<double>() > 0)
+        std::printf("   mode %2d wet %.4f Hz (dry %.4f Hz) %s\n", w["mode"].get<int>(),
+                    w["wet_hz"].get<double>(), w["dry_hz"].get<double>(),
+                    w["type"].get<std::string>().c_str());
+  }
   std::printf("   results in %s (%.1f s)\n", dir.string().c_str(), log.elapsed());
   return (m.equilibrium.available && !m.equilibrium.passed) ? 1 : 0;
 }
