@@ -8,6 +8,7 @@
 
 #include "core/Error.hpp"
 #include "solver/structure/ShellTriangle.hpp"
+#include "solver/structure/StressRecovery.hpp"
 
 namespace flexwave {
 namespace {
@@ -89,14 +90,8 @@ const char* stress_component_name(int k) {
 
 Eigen::Matrix3d recovery_axes(const Eigen::Vector3d& normal) {
   const Eigen::Vector3d n = normal.normalized();
-  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX() - n.x() * n;
-  if (e1.norm() < 0.1) e1 = Eigen::Vector3d::UnitY() - n.y() * n;
-  e1.normalize();
-  Eigen::Matrix3d r;
-  r.row(0) = e1.transpose();
-  r.row(1) = n.cross(e1).transpose();
-  r.row(2) = n.transpose();
-  return r;
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX() - n.x() * n;
+  return axes_with_normal(x.norm() < 0.1 ? Eigen::Vector3d(Eigen::Vector3d::UnitY()) : x, n);
 }
 
 ModalRecovery modal_recovery(const ShellModel& model, const Eigen::MatrixXd& shapes,

@@ -14,8 +14,11 @@ Eigen::Matrix3d element_axes(const SurfaceMesh& mesh, int element) {
   const Eigen::Vector3d n = mesh.element_normal(element);
   Eigen::Vector3d e1 = el.is_triangle() ? Eigen::Vector3d(x(1) - x(0))
                                         : Eigen::Vector3d(0.5 * ((x(1) - x(0)) + (x(2) - x(3))));
-  e1 -= e1.dot(n) * n;
-  e1.normalize();
+  return axes_with_normal(e1, n);
+}
+
+Eigen::Matrix3d axes_with_normal(const Eigen::Vector3d& e1_in, const Eigen::Vector3d& n) {
+  const Eigen::Vector3d e1 = (e1_in - e1_in.dot(n) * n).normalized();
   Eigen::Matrix3d r;
   r.row(0) = e1.transpose();
   r.row(1) = n.cross(e1).transpose();

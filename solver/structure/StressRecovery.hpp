@@ -20,6 +20,10 @@ struct ElementStress {
   Eigen::Matrix3d bottom_global;  // Pa, global stress tensor at the bottom fibre
 };
 
+// Rows e1, e2 = n x e1, e3 = n of the right-handed axes with normal n (unit) and first axis
+// along e1 projected on the plane normal to n.
+Eigen::Matrix3d axes_with_normal(const Eigen::Vector3d& e1, const Eigen::Vector3d& n);
+
 // Axes of a mesh element: e3 its normal, e1 along its first edge (triangle) or the mean of its
 // two edges 0-1 and 3-2 (quadrilateral), projected on the element plane.
 Eigen::Matrix3d element_axes(const SurfaceMesh& mesh, int element);
