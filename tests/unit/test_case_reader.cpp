@@ -308,3 +308,26 @@ TEST(CaseReader, HydrostaticsKeys) {
   EXPECT_THAT(parse_error(base + "\n[hydrostatics]\naccept_imbalanse = true\n"),
               HasSubstr("[hydrostatics] key 'accept_imbalanse' is unknown"));
 }
+
+// [response] structural_damping: one ratio for all flexible modes, or one per flexible mode.
+TEST(CaseReader, StructuralDampingRatios) {
+  const std::string base = flexwave::default_case_toml();
+  const flexwave::CaseSpec one =
+      flexwave::parse_case(base + "\n[response]\nstructural_damping = 0.02\n", "case.toml",
+                           flexwave::test::source_dir());
+  ASSERT_EQ(one.response.structural_damping.size(), 1u);
+  EXPECT_DOUBLE_EQ(one.response.structural_damping[0], 0.02);
+  const flexwave::CaseSpec four =
+      flexwave::parse_case(base + "\n[response]\nstructural_damping = [0.01, 0.02, 0.03, 0.04]\n",
+                           "case.toml", flexwave::test::source_dir());
+  EXPECT_EQ(four.response.structural_damping.size(), 4u);
+  EXPECT_THAT(parse_error(base + "\n[response]\nstructural_damping = [0.01, 0.02]\n"),
+              HasSubstr("2 ratios for 4 flexible modes"));
+  EXPECT_THAT(parse_error(base + "\n[response]\nstructural_damping = 1.5\n"),
+              HasSubstr("out of range"));
+  // The default case's output points average the bottom plating's stresses.
+  const flexwave::CaseSpec c =
+      flexwave::parse_case(base, "case.toml", flexwave::test::source_dir());
+  ASSERT_FALSE(c.output_points.empty());
+  EXPECT_EQ(c.output_points[0].sets, std::vector<std::string>{"bottom"});
+}
