@@ -9,7 +9,7 @@
 // vertex) the nodal value
 // is exact; at every point on a flat structural element (a triangle or a parallelogram) the
 // interpolation of the element's nodal values is the FE field evaluated directly. Numbers in
-// docs/VERIFICATION.md. Label verification; about 1 and 1.5 minutes (the modal analyses).
+// docs/VERIFICATION.md. Label verification; 16 s and 29 s (mostly the modal analyses).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
