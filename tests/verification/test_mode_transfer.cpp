@@ -6,10 +6,10 @@
 // a panel using it), errors relative to the mode's largest |u . n|: where a fluid point is a
 // structural node (on the barge 449 of the 2089 centroids and vertices: the panels follow the
 // 1.524 m bays, which 0.6096 m does not divide; on the cylinder at the structure's size every
-// vertex) the nodal value
-// is exact; at every point on a flat structural element (a triangle or a parallelogram) the
-// interpolation of the element's nodal values is the FE field evaluated directly. Numbers in
-// docs/VERIFICATION.md. Label verification; 16 s and 29 s (mostly the modal analyses).
+// vertex) the nodal value is exact; at every point on a flat structural element (a triangle or a
+// parallelogram) the interpolation of the element's nodal values is the FE field evaluated
+// directly. Numbers in docs/VERIFICATION.md. Label verification; 16 s and 29 s (mostly the modal
+// analyses).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
