@@ -75,8 +75,9 @@ TEST(BargeResponse, OutputPointsAndWetFrequencies) {
   EXPECT_LT(d["displacements"]["worst_relative"].get<double>(), 0.03);
   EXPECT_LT(d["stresses"]["worst_relative"].get<double>(), 0.03);
   ASSERT_EQ(r.response.summary["output_points"].size(), 3u);
-  for (const auto& p : r.response.summary["output_points"])
+  for (const auto& p : r.response.summary["output_points"]) {
     EXPECT_DOUBLE_EQ(p["distance_m"].get<double>(), 0.0);  // the points are mesh nodes
+  }
   // Long head waves: the bottom at midship follows the wave (uz -> 1 m/m).
   const auto& f = r.response.frequencies.back();
   EXPECT_NEAR(std::abs(f.fluid.displacement(3 * 1 + 2, 0)), 1.0, 0.02);
@@ -100,8 +101,9 @@ TEST(BargeResponse, HeadSeasExciteOnlyTheSymmetricModes) {
         const std::string t = types[static_cast<std::size_t>(j)].get<std::string>();
         const bool antisymmetric =
             j == 1 || j == 3 || j == 5 || t.rfind("twist", 0) == 0 || t.rfind("horizontal", 0) == 0;
-        if (antisymmetric)
+        if (antisymmetric) {
           EXPECT_LT(std::abs(p->response(j, 0)), 1e-8 * scale) << t << " T " << f.period;
+        }
       }
     }
   }
