@@ -36,7 +36,9 @@ include(FlexwaveLibrary)
 # One library per top folder; data flows core -> io -> structure -> fluid -> pipeline -> cli.
 flexwave_library(flexwave_core src/core DEPS Eigen3::Eigen)
 find_package(nlohmann_json 3 REQUIRED)
-flexwave_library(flexwave_io io DEPS flexwave_core PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
+find_package(assimp REQUIRED)  # STL/OBJ/PLY/OFF/glTF meshes (io/AssimpMeshReader.cpp)
+flexwave_library(flexwave_io io DEPS flexwave_core PkgConfig::TOMLPP nlohmann_json::nlohmann_json
+  assimp::assimp)
 flexwave_library(flexwave_structure solver/structure
   DEPS flexwave_core Spectra::Spectra FlexwaveSuiteSparse::cholmod OpenMP::OpenMP_CXX)
 find_package(LAPACK REQUIRED)
