@@ -192,7 +192,7 @@ TEST(ImportFuzz, EveryReaderThrowsOnlyInputError) {
     }
     // assimp 5.2.5 (Debian 12) loops forever on some mutated files (found by this test; an
     // upstream parser bug we cannot fix here). Its mutations run in a child process: a crash or a
-    // foreign exception fails the test; a hang past 10 s is reported, not failed.
+    // foreign exception fails the test; a hang past 2 s is reported, not failed.
     const pid_t child = fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
@@ -201,7 +201,7 @@ TEST(ImportFuzz, EveryReaderThrowsOnlyInputError) {
     }
     int status = 0;
     bool done = false;
-    for (int k = 0; k < 1000 && !done; ++k) {
+    for (int k = 0; k < 200 && !done; ++k) {
       done = waitpid(child, &status, WNOHANG) == child;
       if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -209,7 +209,7 @@ TEST(ImportFuzz, EveryReaderThrowsOnlyInputError) {
       kill(child, SIGKILL);
       waitpid(child, &status, 0);
       ++hangs;
-      std::cerr << "[ warning  ] assimp did not return within 10 s on a mutated " << t.file
+      std::cerr << "[ warning  ] assimp did not return within 2 s on a mutated " << t.file
                 << " (a known assimp parser hang)\n";
       continue;
     }
@@ -221,7 +221,7 @@ TEST(ImportFuzz, EveryReaderThrowsOnlyInputError) {
   RecordProperty("assimp_hangs", hangs);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 5.0 + 10.0 * hangs);
+  EXPECT_LT(seconds, 5.0 + 2.0 * hangs);
 }
 
 }  // namespace
