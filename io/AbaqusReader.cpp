@@ -171,7 +171,8 @@ class AbaqusDeck {
           include(k, r.where(), dir, depth);
         } else if (k.name == "*STEP") {
           step_depth = 1;
-          warn("*STEP ... *END STEP skipped (" + r.where() + "): flexwave sets up its own analysis");
+          warn("*STEP ... *END STEP skipped (" + r.where() +
+               "): flexwave sets up its own analysis");
         } else if (k.name == "*HEADING" || k.name == "*PREPRINT") {
         } else {
           warn("keyword " + k.name + " skipped (first at " + r.where() + ")", k.name);
@@ -260,16 +261,19 @@ class AbaqusDeck {
                          "give each element set one *SHELL SECTION");
       const auto it = elsets_.find(sec.elset);
       if (it == elsets_.end())
-        throw InputError(sec.where, "*SHELL SECTION names element set '" + sec.elset +
-                                        "', which is not defined",
-                         "define it with *ELEMENT, ELSET= or *ELSET, ELSET=");
+        throw InputError(
+            sec.where, "*SHELL SECTION names element set '" + sec.elset + "', which is not defined",
+            "define it with *ELEMENT, ELSET= or *ELSET, ELSET=");
       for (int e : resolve(it->second, elements_index_, elements_.size(), 0)) {
         if (section_of[static_cast<std::size_t>(e)] >= 0)
-          throw InputError(sec.where, "element " + std::to_string(elements_[static_cast<std::size_t>(e)].id) +
-                                          " is in two sectioned sets, '" +
-                                          sections_[static_cast<std::size_t>(section_of[static_cast<std::size_t>(e)])].elset +
-                                          "' and '" + sec.elset + "'",
-                           "give every element one *SHELL SECTION");
+          throw InputError(
+              sec.where,
+              "element " + std::to_string(elements_[static_cast<std::size_t>(e)].id) +
+                  " is in two sectioned sets, '" +
+                  sections_[static_cast<std::size_t>(section_of[static_cast<std::size_t>(e)])]
+                      .elset +
+                  "' and '" + sec.elset + "'",
+              "give every element one *SHELL SECTION");
         section_of[static_cast<std::size_t>(e)] = static_cast<int>(s);
       }
     }
@@ -277,13 +281,14 @@ class AbaqusDeck {
       if (section_of[e] < 0) {
         const RawElement& el = elements_[e];
         if (!el.elset.empty())
-          throw InputError(el.where, "element set '" + elsets_.at(el.elset).name +
-                                         "' has no *SHELL SECTION",
+          throw InputError(el.where,
+                           "element set '" + elsets_.at(el.elset).name + "' has no *SHELL SECTION",
                            "add *SHELL SECTION, ELSET=" + elsets_.at(el.elset).name +
                                ", MATERIAL=... with the thickness on the next line");
-        throw InputError(el.where, "element " + std::to_string(el.id) +
-                                       " is in no element set with a *SHELL SECTION",
-                         "put it in an ELSET and give that set a *SHELL SECTION");
+        throw InputError(
+            el.where,
+            "element " + std::to_string(el.id) + " is in no element set with a *SHELL SECTION",
+            "put it in an ELSET and give that set a *SHELL SECTION");
       }
     meshbuild::MeshBuilder b;
     for (std::size_t i = 0; i < xyz_.size(); ++i) b.add_node(xyz_[i]);
@@ -321,8 +326,7 @@ class AbaqusDeck {
       m.sets.push_back(es);
     }
     for (std::size_t e = 0; e < elements_.size(); ++e)
-      add_element(b, elements_[e],
-                  group_of_section[static_cast<std::size_t>(section_of[e])]);
+      add_element(b, elements_[e], group_of_section[static_cast<std::size_t>(section_of[e])]);
     std::vector<int> new_index;
     m.mesh = b.finish(&new_index);
     for (const auto& [key, set] : nsets_) {
@@ -348,8 +352,9 @@ class AbaqusDeck {
     for (std::size_t k = 0; k < static_cast<std::size_t>(e.n); ++k) {
       const auto it = nodes_index_.find(e.nodes[k]);
       if (it == nodes_index_.end())
-        throw InputError(e.where, "element " + std::to_string(e.id) + " refers to node " +
-                                      std::to_string(e.nodes[k]) + ", which is not defined",
+        throw InputError(e.where,
+                         "element " + std::to_string(e.id) + " refers to node " +
+                             std::to_string(e.nodes[k]) + ", which is not defined",
                          "add the node or fix the connectivity");
       idx[k] = it->second;
     }
@@ -366,11 +371,11 @@ class AbaqusDeck {
     if (type == "S4" || type == "S4R") return 4;
     if (type == "S6" || type == "S8" || type == "S8R" || type == "S8R5" || type == "S9R5" ||
         type == "STRI65")
-      throw InputError(where, "TYPE=" + type + " is a second-order shell; flexwave's shell element is linear",
-                       "remesh with linear shells TYPE=S4R or S3 (CalculiX cgx: 'elty all qu4' "
-                       "before meshing)");
-    throw InputError(where,
-                     "element type '" + type + "' is not a shell element flexwave reads",
+      throw InputError(
+          where, "TYPE=" + type + " is a second-order shell; flexwave's shell element is linear",
+          "remesh with linear shells TYPE=S4R or S3 (CalculiX cgx: 'elty all qu4' "
+          "before meshing)");
+    throw InputError(where, "element type '" + type + "' is not a shell element flexwave reads",
                      "use linear shells S3, S3R, S4 or S4R");
   }
   IdSet& set_of(std::map<std::string, IdSet>& sets, const std::string& name,
@@ -384,8 +389,7 @@ class AbaqusDeck {
   }
   void node_line(const std::string& t, const std::string& nset, const std::string& where) {
     const auto f = split_commas(t);
-    if (f.size() < 4)
-      throw InputError(where, "a *NODE line needs id, x, y, z", "fix the line");
+    if (f.size() < 4) throw InputError(where, "a *NODE line needs id, x, y, z", "fix the line");
     if (f.size() > 4) throw InputError(where, "a *NODE line has more than id, x, y, z", "fix it");
     const long long id = to_integer(f[0], where, "node id");
     const Eigen::Vector3d p(to_double(f[1], where, "x"), to_double(f[2], where, "y"),
@@ -402,8 +406,9 @@ class AbaqusDeck {
                     const std::string& where) {
     const auto f = split_commas(t);
     if (static_cast<int>(f.size()) != n + 1)
-      throw InputError(where, "an element line needs an id and " + std::to_string(n) +
-                                  " node ids, found " + std::to_string(f.size()) + " fields",
+      throw InputError(where,
+                       "an element line needs an id and " + std::to_string(n) +
+                           " node ids, found " + std::to_string(f.size()) + " fields",
                        "fix the line or the element TYPE");
     RawElement e;
     e.id = to_integer(f[0], where, "element id");
@@ -413,8 +418,7 @@ class AbaqusDeck {
     for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k)
       e.nodes[k] = to_integer(f[k + 1], where, "node id");
     if (!elements_index_.emplace(e.id, static_cast<int>(elements_.size())).second)
-      throw InputError(where, "element " + f[0] + " is defined twice",
-                       "number elements uniquely");
+      throw InputError(where, "element " + f[0] + " is defined twice", "number elements uniquely");
     elements_.push_back(e);
     if (!elset.empty()) {
       elsets_.at(elset).ids.push_back(e.id);
@@ -431,8 +435,7 @@ class AbaqusDeck {
       const long long b = to_integer(f[1], where, "last id");
       const long long c = f.size() == 3 ? to_integer(f[2], where, "step") : 1;
       if (a < 1 || c < 1 || b < a)
-        throw InputError(where, "GENERATE needs 1 <= first <= last and step >= 1",
-                         "fix the line");
+        throw InputError(where, "GENERATE needs 1 <= first <= last and step >= 1", "fix the line");
       set.ranges.push_back({a, b, c});
       return;
     }
@@ -457,15 +460,16 @@ class AbaqusDeck {
     const std::string offset = k.get("OFFSET");
     double off = 0.0;
     if (!offset.empty() && (!parse_double(offset, off) || off != 0.0))
-      throw InputError(where, "OFFSET=" + offset + " is not supported (shells lie on their mid-surface)",
+      throw InputError(where,
+                       "OFFSET=" + offset + " is not supported (shells lie on their mid-surface)",
                        "move the nodes to the mid-surface and drop OFFSET");
     sections_.push_back({upper(elset), material, std::nullopt, where});
   }
   void finish_block(bool section_block, const std::string& where) {
     if (section_block && !sections_.back().thickness)
-      throw InputError(sections_.back().where, "*SHELL SECTION has no thickness line",
-                       "give the thickness on the line after *SHELL SECTION (before " + where +
-                           ")");
+      throw InputError(
+          sections_.back().where, "*SHELL SECTION has no thickness line",
+          "give the thickness on the line after *SHELL SECTION (before " + where + ")");
   }
   void include(const Keyword& k, const std::string& where, const std::filesystem::path& dir,
                int depth) {
@@ -491,14 +495,15 @@ class AbaqusDeck {
     for (std::size_t i = 0; i < set.ids.size(); ++i) {
       const auto it = index.find(set.ids[i]);
       if (it == index.end())
-        throw InputError(set.id_where[i], std::string("set '") + set.name + "' names " + what +
-                                              " " + std::to_string(set.ids[i]) +
-                                              ", which is not defined",
+        throw InputError(set.id_where[i],
+                         std::string("set '") + set.name + "' names " + what + " " +
+                             std::to_string(set.ids[i]) + ", which is not defined",
                          std::string("define the ") + what + " or drop it from the set");
       out.push_back(it->second);
     }
     for (const auto& [a, b, c] : set.ranges) {
-      const unsigned long long count = static_cast<unsigned long long>(b - a) / static_cast<unsigned long long>(c) + 1;
+      const unsigned long long count =
+          static_cast<unsigned long long>(b - a) / static_cast<unsigned long long>(c) + 1;
       if (count <= total) {
         for (long long id = a; id <= b; id += c) {
           const auto it = index.find(id);
@@ -514,8 +519,9 @@ class AbaqusDeck {
     for (const std::string& s : set.subsets) {
       const auto it = sets.find(s);
       if (it == sets.end())
-        throw InputError(set.where, std::string("set '") + set.name + "' names '" + s +
-                                        "', which is neither an id nor a set",
+        throw InputError(set.where,
+                         std::string("set '") + set.name + "' names '" + s +
+                             "', which is neither an id nor a set",
                          "define the set before use or fix the name");
       const auto sub = resolve(it->second, index, total, kind, depth + 1);
       out.insert(out.end(), sub.begin(), sub.end());

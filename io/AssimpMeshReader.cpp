@@ -3,8 +3,8 @@
 // normals too): corners are welded here by exact position, after the node transforms. Faces of 1
 // or 2 corners (points, lines) and faces that collapse to fewer than 3 distinct corners (no area)
 // are skipped; polygons of more than 4 corners are an error.
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <fstream>
 #include <sstream>
 
@@ -30,8 +30,8 @@ void add_node_meshes(const aiScene& scene, const aiNode& node, const aiMatrix4x4
       const aiVector3D p = transform * mesh.mVertices[v];
       const Eigen::Vector3d x(p.x, p.y, p.z);
       if (!x.allFinite())
-        throw InputError(filename, "vertex " + std::to_string(v) + " of mesh '" + name +
-                                       "' is not finite",
+        throw InputError(filename,
+                         "vertex " + std::to_string(v) + " of mesh '" + name + "' is not finite",
                          "fix the coordinates");
       index[v] = b.add_welded_node(x);
     }
@@ -39,8 +39,9 @@ void add_node_meshes(const aiScene& scene, const aiNode& node, const aiMatrix4x4
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices < 3) continue;
       if (face.mNumIndices > 4)
-        throw InputError(filename, "face " + std::to_string(f) + " of mesh '" + name + "' has " +
-                                       std::to_string(face.mNumIndices) + " corners",
+        throw InputError(filename,
+                         "face " + std::to_string(f) + " of mesh '" + name + "' has " +
+                             std::to_string(face.mNumIndices) + " corners",
                          "split polygons into triangles and quadrilaterals");
       std::array<int, 4> corners{};
       for (unsigned c = 0; c < face.mNumIndices; ++c) {

@@ -35,7 +35,8 @@ bool MeshBuilder::add_element(const std::array<int, 4>& nodes, int n, int group)
       if (kept[static_cast<std::size_t>(a)] == kept[static_cast<std::size_t>(b)]) return false;
   MeshElement e;
   e.group = group;
-  for (int k = 0; k < count; ++k) e.nodes[static_cast<std::size_t>(k)] = kept[static_cast<std::size_t>(k)];
+  for (int k = 0; k < count; ++k)
+    e.nodes[static_cast<std::size_t>(k)] = kept[static_cast<std::size_t>(k)];
   mesh_.elements.push_back(e);
   return true;
 }
@@ -47,7 +48,8 @@ SurfaceMesh MeshBuilder::finish(std::vector<int>* new_index_out) const {
   out.group_names = mesh_.group_names;
   std::vector<int> new_index(xyz_.size(), -1);
   for (const MeshElement& e : mesh_.elements)
-    for (int k = 0; k < e.node_count(); ++k) new_index[static_cast<std::size_t>(e.nodes[static_cast<std::size_t>(k)])] = 0;
+    for (int k = 0; k < e.node_count(); ++k)
+      new_index[static_cast<std::size_t>(e.nodes[static_cast<std::size_t>(k)])] = 0;
   int n = 0;
   for (int& v : new_index)
     if (v == 0) v = n++;
@@ -79,12 +81,14 @@ void mirror_append(SurfaceMesh& mesh, int axis) {
     } else {
       Eigen::RowVector3d p = mesh.nodes.row(i);
       p(axis) = -p(axis);
-      image[static_cast<std::size_t>(i)] = static_cast<int>(n + static_cast<Eigen::Index>(added.size()));
+      image[static_cast<std::size_t>(i)] =
+          static_cast<int>(n + static_cast<Eigen::Index>(added.size()));
       added.push_back(p);
     }
   }
   mesh.nodes.conservativeResize(n + static_cast<Eigen::Index>(added.size()), 3);
-  for (std::size_t k = 0; k < added.size(); ++k) mesh.nodes.row(n + static_cast<Eigen::Index>(k)) = added[k];
+  for (std::size_t k = 0; k < added.size(); ++k)
+    mesh.nodes.row(n + static_cast<Eigen::Index>(k)) = added[k];
   const std::size_t ne = mesh.elements.size();
   for (std::size_t e = 0; e < ne; ++e) {
     MeshElement m = mesh.elements[e];
@@ -92,7 +96,8 @@ void mirror_append(SurfaceMesh& mesh, int axis) {
     MeshElement r;
     r.group = m.group;
     for (int k = 0; k < c; ++k)
-      r.nodes[static_cast<std::size_t>(k)] = image[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(c - 1 - k)])];
+      r.nodes[static_cast<std::size_t>(k)] =
+          image[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(c - 1 - k)])];
     mesh.elements.push_back(r);
   }
 }

@@ -54,7 +54,8 @@ SurfaceMesh read_gdf(std::istream& in, const std::string& filename, bool scaled)
   if (!r.next_nonblank(line))
     throw InputError(r.where(), "the file ends before the 'ISX ISY' line", "add it");
   const auto sym = split_ws(line);
-  if (sym.size() < 2) throw InputError(r.where(), "the third line needs ISX and ISY", "write '0 0'");
+  if (sym.size() < 2)
+    throw InputError(r.where(), "the third line needs ISX and ISY", "write '0 0'");
   const int isx = flag_01(sym[0], r.where(), "ISX");
   const int isy = flag_01(sym[1], r.where(), "ISY");
   if (!r.next_nonblank(line))
@@ -71,26 +72,27 @@ SurfaceMesh read_gdf(std::istream& in, const std::string& filename, bool scaled)
   long long panel = 0;
   while (panel < npan) {
     if (!r.next(line))
-      throw InputError(r.where(), "the file ends after " + std::to_string(panel) + " of NPAN = " +
-                                      std::to_string(npan) + " panels",
+      throw InputError(r.where(),
+                       "the file ends after " + std::to_string(panel) +
+                           " of NPAN = " + std::to_string(npan) + " panels",
                        kFixCount);
     for (const std::string& t : split_ws(line)) {
       if (panel >= npan)
-        throw InputError(r.where(), "more vertex data than NPAN = " + std::to_string(npan) +
-                                        " panels",
+        throw InputError(r.where(),
+                         "more vertex data than NPAN = " + std::to_string(npan) + " panels",
                          kFixCount);
       values.push_back(to_double(t, r.where(), "coordinate"));
       if (values.size() == 12) {
         std::array<int, 4> ids{};
         for (int k = 0; k < 4; ++k)
-          ids[static_cast<std::size_t>(k)] = b.add_welded_node(
-              Eigen::Vector3d(values[3 * static_cast<std::size_t>(k)],
-                              values[3 * static_cast<std::size_t>(k) + 1],
-                              values[3 * static_cast<std::size_t>(k) + 2]));
+          ids[static_cast<std::size_t>(k)] = b.add_welded_node(Eigen::Vector3d(
+              values[3 * static_cast<std::size_t>(k)], values[3 * static_cast<std::size_t>(k) + 1],
+              values[3 * static_cast<std::size_t>(k) + 2]));
         if (!b.add_element(ids, 4, g))
-          throw InputError(r.where(), "panel " + std::to_string(panel + 1) +
-                                          " has fewer than 3 distinct vertices",
-                           "remove the degenerate panel and lower NPAN");
+          throw InputError(
+              r.where(),
+              "panel " + std::to_string(panel + 1) + " has fewer than 3 distinct vertices",
+              "remove the degenerate panel and lower NPAN");
         values.clear();
         ++panel;
       }
@@ -131,9 +133,9 @@ SurfaceMesh read_nemoh(std::istream& in, const std::string& filename) {
     const long long id = to_integer(f[0], r.where(), "node id");
     if (id == 0) break;
     if (f.size() != 4)
-      throw InputError(r.where(), "a node line needs 'id x y z', found " +
-                                      std::to_string(f.size()) + " fields",
-                       "fix the line");
+      throw InputError(
+          r.where(), "a node line needs 'id x y z', found " + std::to_string(f.size()) + " fields",
+          "fix the line");
     const Eigen::Vector3d p(to_double(f[1], r.where(), "x"), to_double(f[2], r.where(), "y"),
                             to_double(f[3], r.where(), "z"));
     if (!ids.emplace(id, b.add_node(p)).second)
@@ -145,8 +147,8 @@ SurfaceMesh read_nemoh(std::istream& in, const std::string& filename) {
                        "end the panels with a line '0 0 0 0'");
     const auto f = split_ws(line);
     if (f.size() != 4)
-      throw InputError(r.where(), "a panel line needs 4 node ids, found " +
-                                      std::to_string(f.size()),
+      throw InputError(r.where(),
+                       "a panel line needs 4 node ids, found " + std::to_string(f.size()),
                        "write n1 n2 n3 n4 (a triangle repeats one node)");
     std::array<long long, 4> v{};
     for (std::size_t k = 0; k < 4; ++k) v[k] = to_integer(f[k], r.where(), "node id");
@@ -195,12 +197,12 @@ SurfaceMesh read_pnl(std::istream& in, const std::string& filename) {
   const int g = b.group("body");
   std::unordered_map<long long, int> ids;
   for (long long i = 0; i < nnode; ++i) {
-    f = next_data(("node " + std::to_string(i + 1) + " of NNodes = " + std::to_string(nnode))
-                      .c_str());
+    f = next_data(
+        ("node " + std::to_string(i + 1) + " of NNodes = " + std::to_string(nnode)).c_str());
     if (f.size() != 4)
-      throw InputError(r.where(), "a node line needs 'id x y z', found " +
-                                      std::to_string(f.size()) + " fields",
-                       "fix the line, or NNodes");
+      throw InputError(
+          r.where(), "a node line needs 'id x y z', found " + std::to_string(f.size()) + " fields",
+          "fix the line, or NNodes");
     const long long id = to_integer(f[0], r.where(), "node id");
     const Eigen::Vector3d p(to_double(f[1], r.where(), "x"), to_double(f[2], r.where(), "y"),
                             to_double(f[3], r.where(), "z"));
@@ -208,8 +210,8 @@ SurfaceMesh read_pnl(std::istream& in, const std::string& filename) {
       throw InputError(r.where(), "node " + f[0] + " is defined twice", "number nodes uniquely");
   }
   for (long long i = 0; i < npan; ++i) {
-    f = next_data(("panel " + std::to_string(i + 1) + " of NPanels = " + std::to_string(npan))
-                      .c_str());
+    f = next_data(
+        ("panel " + std::to_string(i + 1) + " of NPanels = " + std::to_string(npan)).c_str());
     if (f.size() < 2)
       throw InputError(r.where(), "a panel line needs 'id nv v1 v2 v3 [v4]'", "fix the line");
     const long long nv = to_integer(f[1], r.where(), "vertex count");
@@ -245,8 +247,8 @@ GmshKind gmsh_kind(long long type, int& nodes) {
   nodes = 0;
   if (type == 2) return nodes = 3, GmshKind::surface;
   if (type == 3) return nodes = 4, GmshKind::surface;
-  static const long long skipped[] = {1, 4, 5, 6, 7, 8, 11, 12, 13, 14, 15, 17, 18, 19, 26, 27, 28,
-                                      29, 30, 31, 92, 93};
+  static const long long skipped[] = {1,  4,  5,  6,  7,  8,  11, 12, 13, 14, 15,
+                                      17, 18, 19, 26, 27, 28, 29, 30, 31, 92, 93};
   static const long long high[] = {9, 10, 16, 20, 21, 22, 23, 24, 25};
   if (std::find(std::begin(skipped), std::end(skipped), type) != std::end(skipped))
     return GmshKind::skipped;
@@ -309,9 +311,10 @@ class GmshReader {
       throw InputError(r_.where(), "the file ends before " + what, "the file is truncated");
     auto f = split_ws(line);
     if (f.size() < minimum)
-      throw InputError(r_.where(), what + " needs " + std::to_string(minimum) + " fields, found " +
-                                       std::to_string(f.size()),
-                       "fix the line");
+      throw InputError(
+          r_.where(),
+          what + " needs " + std::to_string(minimum) + " fields, found " + std::to_string(f.size()),
+          "fix the line");
     return f;
   }
   long long count(const std::string& token, const char* what) {
@@ -413,8 +416,8 @@ class GmshReader {
       case GmshKind::skipped:
         return;
       case GmshKind::high_order:
-        throw InputError(r_.where(), "element type " + std::to_string(type) +
-                                         " is a second-order element",
+        throw InputError(r_.where(),
+                         "element type " + std::to_string(type) + " is a second-order element",
                          "mesh first-order triangles or quads (Gmsh: Mesh.ElementOrder = 1)");
       case GmshKind::unknown:
         throw InputError(r_.where(), "element type " + std::to_string(type) + " is unknown",
@@ -423,16 +426,17 @@ class GmshReader {
         break;
     }
     if (f.size() != first_node + static_cast<std::size_t>(n))
-      throw InputError(r_.where(), "a type " + std::to_string(type) + " element needs " +
-                                       std::to_string(n) + " nodes, found " +
-                                       std::to_string(f.size() >= first_node ? f.size() - first_node : 0),
+      throw InputError(r_.where(),
+                       "a type " + std::to_string(type) + " element needs " + std::to_string(n) +
+                           " nodes, found " +
+                           std::to_string(f.size() >= first_node ? f.size() - first_node : 0),
                        "fix the line");
     std::array<int, 4> idx{};
     for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
       const auto it = ids_.find(to_integer(f[first_node + k], r_.where(), "node id"));
       if (it == ids_.end())
-        throw InputError(r_.where(), "the element names node " + f[first_node + k] +
-                                         ", which is not defined",
+        throw InputError(r_.where(),
+                         "the element names node " + f[first_node + k] + ", which is not defined",
                          "fix the node id");
       idx[k] = it->second;
     }
@@ -516,7 +520,8 @@ UpAxis parse_up_axis(const std::string& text, const std::string& where) {
   if (t == "-Y") return UpAxis::minus_y;
   if (t == "Z" || t == "+Z") return UpAxis::plus_z;
   if (t == "-Z") return UpAxis::minus_z;
-  throw InputError(where, "up axis '" + text + "' is not an axis", "write +x, -x, +y, -y, +z or -z");
+  throw InputError(where, "up axis '" + text + "' is not an axis",
+                   "write +x, -x, +y, -y, +z or -z");
 }
 
 void apply_mesh_options(SurfaceMesh& mesh, const MeshReadOptions& options) {
@@ -525,12 +530,23 @@ void apply_mesh_options(SurfaceMesh& mesh, const MeshReadOptions& options) {
     const double x = mesh.nodes(i, 0), y = mesh.nodes(i, 1), z = mesh.nodes(i, 2);
     Eigen::RowVector3d p(x, y, z);
     switch (options.up) {  // proper rotations taking the file's up axis onto +z
-      case UpAxis::plus_z: break;
-      case UpAxis::minus_z: p << x, -y, -z; break;
-      case UpAxis::plus_y: p << x, -z, y; break;
-      case UpAxis::minus_y: p << x, z, -y; break;
-      case UpAxis::plus_x: p << -z, y, x; break;
-      case UpAxis::minus_x: p << z, y, -x; break;
+      case UpAxis::plus_z:
+        break;
+      case UpAxis::minus_z:
+        p << x, -y, -z;
+        break;
+      case UpAxis::plus_y:
+        p << x, -z, y;
+        break;
+      case UpAxis::minus_y:
+        p << x, z, -y;
+        break;
+      case UpAxis::plus_x:
+        p << -z, y, x;
+        break;
+      case UpAxis::minus_x:
+        p << z, y, -x;
+        break;
     }
     mesh.nodes.row(i) = options.scale * p;
   }
@@ -538,13 +554,20 @@ void apply_mesh_options(SurfaceMesh& mesh, const MeshReadOptions& options) {
 
 const char* mesh_format_name(MeshFormat f) {
   switch (f) {
-    case MeshFormat::wamit_gdf: return "WAMIT .gdf";
-    case MeshFormat::nemoh: return "NEMOH .dat";
-    case MeshFormat::hams_pnl: return "HAMS .pnl";
-    case MeshFormat::gmsh: return "Gmsh .msh";
-    case MeshFormat::abaqus: return "Abaqus/CalculiX .inp";
-    case MeshFormat::nastran: return "Nastran bulk data";
-    case MeshFormat::assimp: return "STL/OBJ/PLY/OFF/glTF";
+    case MeshFormat::wamit_gdf:
+      return "WAMIT .gdf";
+    case MeshFormat::nemoh:
+      return "NEMOH .dat";
+    case MeshFormat::hams_pnl:
+      return "HAMS .pnl";
+    case MeshFormat::gmsh:
+      return "Gmsh .msh";
+    case MeshFormat::abaqus:
+      return "Abaqus/CalculiX .inp";
+    case MeshFormat::nastran:
+      return "Nastran bulk data";
+    case MeshFormat::assimp:
+      return "STL/OBJ/PLY/OFF/glTF";
   }
   return "?";
 }
@@ -555,8 +578,7 @@ MeshFormat detect_mesh_format(const std::filesystem::path& path) {
     throw InputError(path.string(), "cannot be opened (missing file or no permission)",
                      "check the mesh path (relative to the case directory)");
   const std::string ext = lower_extension(path);
-  if (ext == "stl" || ext == "obj" || ext == "ply" || ext == "off" || ext == "gltf" ||
-      ext == "glb")
+  if (ext == "stl" || ext == "obj" || ext == "ply" || ext == "off" || ext == "gltf" || ext == "glb")
     return MeshFormat::assimp;
   // The first meaningful lines decide.
   std::vector<std::string> lines;
@@ -574,8 +596,8 @@ MeshFormat detect_mesh_format(const std::filesystem::path& path) {
     if (u[0] == '*') return MeshFormat::abaqus;
     for (const std::string& l : lines) {
       const std::string ul = textparse::upper(l);
-      if (ul.rfind("BEGIN BULK", 0) == 0 || ul.rfind("SOL ", 0) == 0 ||
-          ul.rfind("CEND", 0) == 0 || is_nastran_card(l))
+      if (ul.rfind("BEGIN BULK", 0) == 0 || ul.rfind("SOL ", 0) == 0 || ul.rfind("CEND", 0) == 0 ||
+          is_nastran_card(l))
         return MeshFormat::nastran;
       if (l.find("Hull Mesh File") != std::string::npos ||
           l.find("Number of Panels") != std::string::npos)
@@ -624,12 +646,23 @@ SurfaceMesh read_surface_mesh(const std::filesystem::path& path, const MeshReadO
                        "check the mesh path (relative to the case directory)");
     const std::string name = path.string();
     switch (format) {
-      case MeshFormat::wamit_gdf: mesh = read_gdf(in, name, options.scale != 1.0); break;
-      case MeshFormat::nemoh: mesh = read_nemoh(in, name); break;
-      case MeshFormat::hams_pnl: mesh = read_pnl(in, name); break;
-      case MeshFormat::gmsh: mesh = GmshReader(in, name).read(); break;
-      case MeshFormat::abaqus: mesh = read_abaqus_geometry(path); break;
-      default: break;
+      case MeshFormat::wamit_gdf:
+        mesh = read_gdf(in, name, options.scale != 1.0);
+        break;
+      case MeshFormat::nemoh:
+        mesh = read_nemoh(in, name);
+        break;
+      case MeshFormat::hams_pnl:
+        mesh = read_pnl(in, name);
+        break;
+      case MeshFormat::gmsh:
+        mesh = GmshReader(in, name).read();
+        break;
+      case MeshFormat::abaqus:
+        mesh = read_abaqus_geometry(path);
+        break;
+      default:
+        break;
     }
   }
   apply_mesh_options(mesh, options);

@@ -35,9 +35,9 @@ namespace flexwave {
 enum class UpAxis { plus_x, minus_x, plus_y, minus_y, plus_z, minus_z };
 
 struct MeshReadOptions {
-  double scale = 1.0;           // file units -> metres, > 0 (0.001 for a mesh in mm)
-  UpAxis up = UpAxis::plus_z;   // the file's up axis
-  void validate() const;        // throws InputError for scale <= 0 or not finite
+  double scale = 1.0;          // file units -> metres, > 0 (0.001 for a mesh in mm)
+  UpAxis up = UpAxis::plus_z;  // the file's up axis
+  void validate() const;       // throws InputError for scale <= 0 or not finite
 };
 
 // "+z", "z", "-y", ... -> UpAxis; throws InputError(where, ...) for anything else.

@@ -28,9 +28,7 @@ struct Card {
   std::string first_where;
 
   bool blank(std::size_t d) const { return d > fields.size() || fields[d - 1].empty(); }
-  std::string at(std::size_t d) const {
-    return d <= where.size() ? where[d - 1] : first_where;
-  }
+  std::string at(std::size_t d) const { return d <= where.size() ? where[d - 1] : first_where; }
   std::string label(std::size_t d, const std::string& what) const {
     return name + " field " + std::to_string(d + 1) + " (" + what + ")";
   }
@@ -101,9 +99,9 @@ void split_line(const std::string& raw, std::string& head, std::vector<std::stri
     const std::size_t width = !head.empty() && head.back() == '*' ? 4 : 8;
     for (std::size_t i = 1; i < f.size(); ++i) {
       if (i > width + 1 && !f[i].empty())
-        throw InputError(where, "a free-field line has more than " + std::to_string(width) +
-                                    " data fields",
-                         "continue the entry on a line starting with '+' or ','");
+        throw InputError(
+            where, "a free-field line has more than " + std::to_string(width) + " data fields",
+            "continue the entry on a line starting with '+' or ','");
       if (i <= width) data.push_back(f[i]);
     }
     data.resize(width);
@@ -182,7 +180,6 @@ std::vector<Card> read_cards(std::istream& in, const std::string& filename) {
   return cards;
 }
 
-
 struct RawGrid {
   Eigen::Vector3d x;
   std::string where;
@@ -237,8 +234,9 @@ class NastranDeck {
       for (std::size_t k = 0; k < static_cast<std::size_t>(s.n); ++k) {
         const auto it = index.find(s.g[k]);
         if (it == index.end())
-          throw InputError(s.where, "element " + std::to_string(s.id) + " refers to GRID " +
-                                        std::to_string(s.g[k]) + ", which is not defined",
+          throw InputError(s.where,
+                           "element " + std::to_string(s.id) + " refers to GRID " +
+                               std::to_string(s.g[k]) + ", which is not defined",
                            "add the GRID or fix the connectivity");
         idx[k] = it->second;
       }
@@ -266,15 +264,16 @@ class NastranDeck {
       if (p == pshells_.end()) {
         const auto e = std::find_if(shells_.begin(), shells_.end(),
                                     [&](const RawShell& s) { return s.pid == pid; });
-        throw InputError(e->where, "element " + std::to_string(e->id) + " names PSHELL " +
-                                       std::to_string(pid) + ", which is not defined",
+        throw InputError(e->where,
+                         "element " + std::to_string(e->id) + " names PSHELL " +
+                             std::to_string(pid) + ", which is not defined",
                          "add the PSHELL entry");
       }
       const auto mat = mat1s_.find(p->second.mid);
       if (mat == mat1s_.end())
-        throw InputError(p->second.where, "PSHELL " + std::to_string(pid) + " names MAT1 " +
-                                              std::to_string(p->second.mid) +
-                                              ", which is not defined",
+        throw InputError(p->second.where,
+                         "PSHELL " + std::to_string(pid) + " names MAT1 " +
+                             std::to_string(p->second.mid) + ", which is not defined",
                          "add the MAT1 entry (other material types are not supported)");
       const std::string mname = "mat1_" + std::to_string(p->second.mid);
       m.materials[mname] = MaterialSpec{mname, mat->second.e, mat->second.nu, mat->second.rho};
@@ -290,13 +289,15 @@ class NastranDeck {
     for (const RawConm2& c : conm2s_) {
       const auto it = order.find(c.grid);
       if (it == order.end())
-        throw InputError(c.where, "CONM2 " + std::to_string(c.id) + " is on GRID " +
-                                      std::to_string(c.grid) + ", which is not defined",
+        throw InputError(c.where,
+                         "CONM2 " + std::to_string(c.id) + " is on GRID " + std::to_string(c.grid) +
+                             ", which is not defined",
                          "fix the grid id");
       const int node = new_index[it->second];
       if (node < 0)
-        throw InputError(c.where, "CONM2 " + std::to_string(c.id) + " is on GRID " +
-                                      std::to_string(c.grid) + ", which no shell element uses",
+        throw InputError(c.where,
+                         "CONM2 " + std::to_string(c.id) + " is on GRID " + std::to_string(c.grid) +
+                             ", which no shell element uses",
                          "put the mass on a grid of the shell model");
       PointMass pm;
       pm.id = c.id;
@@ -319,8 +320,9 @@ class NastranDeck {
       const long long id = c.integer(1, "ID");
       const long long cp = c.integer(2, "CP", 0);
       if (cp != 0)
-        throw InputError(c.at(2), "GRID " + std::to_string(id) + " uses coordinate system CP = " +
-                                      std::to_string(cp) + "; only the basic system is read",
+        throw InputError(c.at(2),
+                         "GRID " + std::to_string(id) + " uses coordinate system CP = " +
+                             std::to_string(cp) + "; only the basic system is read",
                          "export the grids in the basic system (CP blank or 0)");
       const Eigen::Vector3d x(c.real(3, "X1", 0.0), c.real(4, "X2", 0.0), c.real(5, "X3", 0.0));
       if (c.integer(6, "CD", 0) != 0)
@@ -344,13 +346,14 @@ class NastranDeck {
       c.real_or_blank(zoffs - 1, "THETA or MCID");
       const auto z = c.real_or_blank(zoffs, "ZOFFS");
       if (z && *z != 0.0)
-        throw InputError(c.at(zoffs), n + " " + std::to_string(s.id) + " has ZOFFS = " +
-                                          c.fields[zoffs - 1] + " (offset shells are not supported)",
+        throw InputError(c.at(zoffs),
+                         n + " " + std::to_string(s.id) + " has ZOFFS = " + c.fields[zoffs - 1] +
+                             " (offset shells are not supported)",
                          "move the grids to the mid-surface and leave ZOFFS blank");
       for (std::size_t d = 9; d <= 16; ++d)
         if (!c.blank(d))
-          throw InputError(c.at(d), n + " " + std::to_string(s.id) +
-                                        " gives corner thicknesses (TFLAG/Ti)",
+          throw InputError(c.at(d),
+                           n + " " + std::to_string(s.id) + " gives corner thicknesses (TFLAG/Ti)",
                            "leave them blank; the thickness comes from PSHELL T");
       if (!shell_ids_.insert(s.id).second)
         throw InputError(c.first_where, "element " + std::to_string(s.id) + " is defined twice",
@@ -364,9 +367,9 @@ class NastranDeck {
         throw InputError(c.at(3), "PSHELL " + std::to_string(pid) + " thickness T must be > 0",
                          "give the thickness in metres");
       if (c.blank(4))
-        throw InputError(c.at(4), "PSHELL " + std::to_string(pid) +
-                                      " has no MID2 (a membrane without bending)",
-                         "set MID2 = MID1: flexwave's shells bend");
+        throw InputError(
+            c.at(4), "PSHELL " + std::to_string(pid) + " has no MID2 (a membrane without bending)",
+            "set MID2 = MID1: flexwave's shells bend");
       if (c.integer(4, "MID2") != mid1)
         throw InputError(c.at(4), "PSHELL " + std::to_string(pid) + " has MID2 != MID1",
                          "give one material (MID2 = MID1)");
@@ -415,8 +418,9 @@ class NastranDeck {
       m.grid = c.integer(2, "G");
       m.cid = c.integer(3, "CID", 0);
       if (m.cid != 0 && m.cid != -1)
-        throw InputError(c.at(3), "CONM2 " + std::to_string(m.id) + " uses coordinate system CID = " +
-                                      std::to_string(m.cid) + "; only 0 and -1 are read",
+        throw InputError(c.at(3),
+                         "CONM2 " + std::to_string(m.id) + " uses coordinate system CID = " +
+                             std::to_string(m.cid) + "; only 0 and -1 are read",
                          "give the offset in the basic system (CID blank, 0 or -1)");
       m.m = c.real(4, "M");
       if (!(m.m >= 0.0))

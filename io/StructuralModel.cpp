@@ -41,8 +41,8 @@ StructuralModel read_structural_model(const std::filesystem::path& path) {
   const MeshFormat f = detect_mesh_format(path);
   if (f == MeshFormat::abaqus) return read_abaqus_structural_model(path);
   if (f == MeshFormat::nastran) return read_nastran_structural_model(path);
-  throw InputError(path.string(), std::string("is a ") + mesh_format_name(f) +
-                                      " file, not a structural model",
+  throw InputError(path.string(),
+                   std::string("is a ") + mesh_format_name(f) + " file, not a structural model",
                    "give an Abaqus/CalculiX .inp or Nastran bulk data file");
 }
 

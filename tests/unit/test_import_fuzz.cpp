@@ -36,9 +36,10 @@ std::string slurp(const std::filesystem::path& p) {
 // and line deletions, line duplication, truncation, and numbers swapped for extreme ones.
 std::string mutate(std::string s, std::mt19937& rng) {
   static const std::vector<std::string> tokens = {
-      "-",     ".",  "e",    "+", ",", "*", "0",  "9",   "\n",         " ",    "$",
-      "\"",    "\t", "-1",   "0", "1e308", "nan", "inf", "99999999999", "2147483648",
-      "-0",    "1.-3", "$End", "*ELEMENT, TYPE=S8R", "GRID*", "+", "1 1"};
+      "-",     ".",   "e",           "+",          ",",  "*",    "0",    "9",
+      "\n",    " ",   "$",           "\"",         "\t", "-1",   "0",    "1e308",
+      "nan",   "inf", "99999999999", "2147483648", "-0", "1.-3", "$End", "*ELEMENT, TYPE=S8R",
+      "GRID*", "+",   "1 1"};
   auto pick = [&](std::size_t n) {
     return n == 0 ? std::size_t{0} : std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
   };
@@ -59,7 +60,8 @@ std::string mutate(std::string s, std::mt19937& rng) {
         const std::size_t a = s.rfind('\n', at == 0 ? 0 : at - 1);
         const std::size_t start = a == std::string::npos ? 0 : a + 1;
         const std::size_t end = s.find('\n', start);
-        const std::string line = s.substr(start, end == std::string::npos ? s.npos : end - start + 1);
+        const std::string line =
+            s.substr(start, end == std::string::npos ? s.npos : end - start + 1);
         s.insert(start, line);
         break;
       }

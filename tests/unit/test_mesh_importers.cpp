@@ -33,7 +33,9 @@ std::vector<std::pair<std::string, Face>> box_faces() {
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j)
       q.push_back({"bottom",
-                   {{xs[i], xs[j], -1}, {xs[i], xs[j + 1], -1}, {xs[i + 1], xs[j + 1], -1},
+                   {{xs[i], xs[j], -1},
+                    {xs[i], xs[j + 1], -1},
+                    {xs[i + 1], xs[j + 1], -1},
                     {xs[i + 1], xs[j], -1}}});
   for (int k = 0; k < 2; ++k) {
     const double a = xs[k], b = xs[k + 1];
@@ -279,8 +281,7 @@ TEST(MeshImporters, ReaderChosenByContent) {
 }
 
 TEST(MeshImporters, TrianglesFromRepeatedVertices) {
-  std::istringstream gdf(
-      "tri\n1 9.80665\n0 0\n1\n0 0 -1\n1 0 -1\n1 1 -1\n1 1 -1\n");
+  std::istringstream gdf("tri\n1 9.80665\n0 0\n1\n0 0 -1\n1 0 -1\n1 1 -1\n1 1 -1\n");
   const SurfaceMesh g = read_gdf_mesh(gdf, "tri.gdf");
   ASSERT_EQ(g.element_count(), 1);
   EXPECT_TRUE(g.elements[0].is_triangle());
@@ -324,15 +325,15 @@ SurfaceMesh read_as(const std::string& reader, const std::string& text) {
 
 TEST(MeshImporters, BadInputNamesFileAndLine) {
   const std::string quad = "0 0 -1\n1 0 -1\n1 1 -1\n0 1 -1\n";
-  const std::string msh2 = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n2 1 0 0\n3 1 1 0\n";
+  const std::string msh2 =
+      "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n3\n1 0 0 0\n2 1 0 0\n3 1 1 0\n";
   const std::vector<BadCase> cases = {
       {"gdf", "t\n1 9.8\n0 0\n2\n0 0 -1\n1 0 -1\n1 1 -1\n0 1 -1\n",
        "bad.gdf:8: the file ends after 1 of NPAN = 2 panels"},
       {"gdf", "t\n1 9.8\n0 0\n1\n0 0 -1\n1 x -1\n1 1 -1\n0 1 -1\n",
        "bad.gdf:6: coordinate 'x' is not a finite number"},
       {"gdf", "t\n1 9.8\n2 0\n1\n0 0 -1\n", "bad.gdf:3: ISX is 2"},
-      {"gdf", "t\n1 9.8\n0 0\n1\n" + quad + "1 2 3\n",
-       "bad.gdf:9: data after the NPAN = 1 panels"},
+      {"gdf", "t\n1 9.8\n0 0\n1\n" + quad + "1 2 3\n", "bad.gdf:9: data after the NPAN = 1 panels"},
       {"gdf", "t\n1 9.8\n0 0\n1 1\n", "bad.gdf:4: IGDEF = 1"},
       {"gdf", "t\n1 9.8\n0 0\n1\n0 0 0\n0 0 0\n0 0 0\n1 1 1\n",
        "bad.gdf:8: panel 1 has fewer than 3 distinct vertices"},

@@ -84,9 +84,9 @@ TEST(StructuralImport, NastranSmallLargeAndFreeFieldsAreIdentical) {
   EXPECT_EQ(small.mesh.group_names, (std::vector<std::string>{"pshell_1", "pshell_2"}));
   const auto s = small.sections();
   EXPECT_EQ(s[0].thickness, 0.01);
-  EXPECT_EQ(s[1].thickness, 8e-3);  // "8.-3"
+  EXPECT_EQ(s[1].thickness, 8e-3);         // "8.-3"
   EXPECT_EQ(s[0].youngs_modulus, 2.1e11);  // "2.1+11"
-  EXPECT_EQ(s[1].youngs_modulus, 7e10);  // "7.+10"
+  EXPECT_EQ(s[1].youngs_modulus, 7e10);    // "7.+10"
   EXPECT_EQ(s[1].poisson_ratio, 0.33);
   EXPECT_EQ(s[1].density, 2700.0);  // "2.7+3"
   ASSERT_EQ(small.point_masses.size(), 1u);
@@ -201,27 +201,30 @@ TEST(StructuralImport, BadInputNamesFileAndLine) {
       {"inp", "*NODE\n1, 0, zero, 0\n", "bad.inp:2: y 'zero' is not a finite number"},
       {"inp", nodes + "*ELEMENT, TYPE=S4\n1, 1, 2, 3\n",
        "bad.inp:7: an element line needs an id and 4 node ids, found 4 fields"},
-      {"inp", nodes + "*ELEMENT, TYPE=S3, ELSET=A\n1, 1, 2, 9\n" + mat +
-                  "*SHELL SECTION, ELSET=A, MATERIAL=S\n0.01\n",
+      {"inp",
+       nodes + "*ELEMENT, TYPE=S3, ELSET=A\n1, 1, 2, 9\n" + mat +
+           "*SHELL SECTION, ELSET=A, MATERIAL=S\n0.01\n",
        "bad.inp:7: element 1 refers to node 9, which is not defined"},
       {"inp", nodes + quad + "*ELSET, ELSET=B, GENERATE\n5, 1\n",
        "bad.inp:9: GENERATE needs 1 <= first <= last"},
-      {"inp", nodes + quad + "*ELSET, ELSET=B\n1, 7\n" + mat +
-                  "*SHELL SECTION, ELSET=B, MATERIAL=S\n0.01\n",
+      {"inp",
+       nodes + quad + "*ELSET, ELSET=B\n1, 7\n" + mat +
+           "*SHELL SECTION, ELSET=B, MATERIAL=S\n0.01\n",
        "bad.inp:9: set 'B' names element 7, which is not defined"},
-      {"inp", nodes + quad + "*MATERIAL, NAME=S\n*ELASTIC\n2e11, 0.3\n" +
-                  "*SHELL SECTION, ELSET=A, MATERIAL=S\n0.01\n",
+      {"inp",
+       nodes + quad + "*MATERIAL, NAME=S\n*ELASTIC\n2e11, 0.3\n" +
+           "*SHELL SECTION, ELSET=A, MATERIAL=S\n0.01\n",
        "bad.inp:8: material 'S' has no *DENSITY"},
       {"inp", "*INCLUDE, INPUT=no_such_file.inc\n", "bad.inp:1: *INCLUDE file"},
       {"inp", nodes + "*ELEMENT, TYPE=S4, ELSET=A\n1, 1, 2,\n",
        "bad.inp:7: the file ends inside an element line"},
-      {"bdf", grids + "CTRIA3,1,5,1,2,3\n", "bad.bdf:4: element 1 names PSHELL 5, which is not defined"},
+      {"bdf", grids + "CTRIA3,1,5,1,2,3\n",
+       "bad.bdf:4: element 1 names PSHELL 5, which is not defined"},
       {"bdf", grids + "CHEXA,1,5,1,2,3\n", "bad.bdf:4: element type CHEXA is not supported"},
       {"bdf", "GRID,1,3,0.,0.,0.\n", "bad.bdf:1: GRID 1 uses coordinate system CP = 3"},
       {"bdf", "GRID,1,,0.,abc,0.\n", "bad.bdf:1: GRID field 5 (X2) 'abc' is not a number"},
       {"bdf", "GRID,x,,0.,0.,0.\n", "bad.bdf:1: GRID field 2 (ID) 'x' is not an integer"},
-      {"bdf", grids + "CTRIA3,1,5,1,2,3\nPSHELL,5,7,.01\n",
-       "bad.bdf:5: PSHELL 5 has no MID2"},
+      {"bdf", grids + "CTRIA3,1,5,1,2,3\nPSHELL,5,7,.01\n", "bad.bdf:5: PSHELL 5 has no MID2"},
       {"bdf", grids + "CTRIA3,1,5,1,2,3\nPSHELL,5,7,.01,7\n",
        "bad.bdf:5: PSHELL 5 names MAT1 7, which is not defined"},
       {"bdf", grids + "CTRIA3,1,5,1,2,3,,0.1\n", "bad.bdf:4: CTRIA3 1 has ZOFFS = 0.1"},
