@@ -135,3 +135,12 @@ add_test(NAME e2e.run_box_outputs
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-run/response
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_response.cmake)
 set_tests_properties(e2e.run_box_outputs PROPERTIES LABELS "e2e" DEPENDS e2e.run_box)
+# `flexwave transfer` on the box: every pressure method, the generalized forces on both meshes.
+add_test(NAME e2e.transfer_box
+  COMMAND flexwave transfer ${CMAKE_SOURCE_DIR}/cases/box --quiet --out ${CMAKE_BINARY_DIR}/test-out/box-transfer)
+set_tests_properties(e2e.transfer_box PROPERTIES LABELS "e2e" TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "GF-S  structural vs fluid generalized forces: worst 0.000 %")
+add_test(NAME e2e.transfer_box_outputs
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-transfer/transfer
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_transfer.cmake)
+set_tests_properties(e2e.transfer_box_outputs PROPERTIES LABELS "e2e" DEPENDS e2e.transfer_box)

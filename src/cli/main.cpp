@@ -14,6 +14,7 @@
 #include "pipeline/HydrostaticsStage.hpp"
 #include "pipeline/Pipeline.hpp"
 #include "pipeline/RenderCommand.hpp"
+#include "pipeline/TransferStage.hpp"
 
 namespace {
 
@@ -42,11 +43,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "flexwave 0.1.0");
 
-  CaseArgs run_args, modes_args, hydro_args, hydrostatics_args, render_args, check_args;
+  CaseArgs run_args, modes_args, hydro_args, hydrostatics_args, render_args, check_args,
+      transfer_args;
   CLI::App* run = app.add_subcommand(
       "run",
-      "run the whole pipeline on a case (no CASE: the embedded barge) and write out/<case>/; "
-      "today the pipeline is the dry modal analysis");
+      "run the whole pipeline on a case (no CASE: the embedded barge): dry modes, hydrostatic "
+      "stiffness, transfer, fluid solution, response on the fluid and the structural path, "
+      "images; into out/<case>/");
   add_case_args(run, run_args);
   CLI::App* modes = app.add_subcommand(
       "modes",
@@ -64,6 +67,12 @@ int main(int argc, char** argv) {
       "equilibrium under weight and still-water pressure, K^p + K^g, C = Psi^T K Psi, the "
       "classical matrix, into out/<case>/hydrostatics/");
   add_case_args(hydrostatics, hydrostatics_args);
+  CLI::App* transfer = app.add_subcommand(
+      "transfer",
+      "the transfer step alone: modes to the fluid mesh, and every pressure field back to the "
+      "structure by pure smoothing, GF-S, GF-F and LF-S, with the generalized forces on both "
+      "meshes, into out/<case>/transfer/");
+  add_case_args(transfer, transfer_args);
   CLI::App* render = app.add_subcommand(
       "render",
       "pressure-contour image of one period and heading on the fluid mesh (rigid-body motions), "
@@ -106,6 +115,7 @@ int main(int argc, char** argv) {
                   : modes->parsed()        ? modes_args
                   : hydro->parsed()        ? hydro_args
                   : hydrostatics->parsed() ? hydrostatics_args
+                  : transfer->parsed()     ? transfer_args
                   : render->parsed()       ? render_args
                                            : check_args;
     const flexwave::CaseSpec c = flexwave::load_case(a.case_path);
@@ -123,6 +133,7 @@ int main(int argc, char** argv) {
     const std::string text = flexwave::case_text(a.case_path);
     if (hydro->parsed()) return flexwave::run_hydro(c, text, opt);
     if (hydrostatics->parsed()) return flexwave::run_hydrostatics(c, text, opt);
+    if (transfer->parsed()) return flexwave::run_transfer(c, text, opt);
     if (render->parsed()) return flexwave::run_render(c, rr, opt);
     return run->parsed() ? flexwave::run_all(c, text, opt) : flexwave::run_modes(c, text, opt);
   } catch (const flexwave::InputError& e) {

@@ -9,6 +9,8 @@
 #include "core/generators/HalfCylinderGenerator.hpp"
 #include "core/generators/HemisphereGenerator.hpp"
 #include "io/MeshReader.hpp"
+#include "solver/fluid/InteriorLid.hpp"
+#include "solver/fluid/PanelMesh.hpp"
 
 namespace flexwave {
 namespace {
@@ -115,6 +117,18 @@ std::vector<ShellSection> build_sections(const CaseSpec& c, const SurfaceMesh& m
           "add [[structure.sets]] with name = \"" + mesh.group_names[g] +
               "\", thickness and material");
   return sections;
+}
+
+PanelSolver build_panel_solver(const CaseSpec& c, const SurfaceMesh& wetted) {
+  const std::string source = !c.fluid.file.empty() ? c.fluid.file.filename().string()
+                                                   : "generated " + c.fluid.generator + " mesh";
+  PanelMesh mesh = make_panel_mesh(wetted, source);
+  std::vector<PanelGeometry> lid;
+  if (c.fluid_lid) lid = make_interior_lid(mesh, c.fluid_lid_rings);
+  PanelOptions po;
+  po.water_density = c.water_density;
+  po.gravity = c.gravity;
+  return PanelSolver(std::move(mesh), po, std::move(lid));
 }
 
 std::vector<std::string> wetted_sets(const CaseSpec& c) {

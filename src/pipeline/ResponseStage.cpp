@@ -8,6 +8,7 @@
 #include "core/Error.hpp"
 #include "io/JsonWriter.hpp"
 #include "io/TableWriter.hpp"
+#include "pipeline/CaseModels.hpp"
 #include "pipeline/Format.hpp"
 #include "pipeline/FrequencyScheduler.hpp"
 #include "pipeline/TransferSetup.hpp"
@@ -116,16 +117,8 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   // Transfers (modes out, pressures back) and the panel solver on the fluid mesh.
   TransferSetup setup = build_transfers(c, m, log);
   Stopwatch watch;
-  const std::string source = !c.fluid.file.empty() ? c.fluid.file.filename().string()
-                                                   : "generated " + c.fluid.generator + " mesh";
-  PanelMesh mesh = make_panel_mesh(setup.fluid, source);
-  std::vector<PanelGeometry> lid;
-  if (c.fluid_lid) lid = make_interior_lid(mesh, c.fluid_lid_rings);
-  PanelOptions po;
-  po.water_density = c.water_density;
-  po.gravity = c.gravity;
-  const int n_lid = static_cast<int>(lid.size());
-  const PanelSolver solver(std::move(mesh), po, std::move(lid));
+  const PanelSolver solver = build_panel_solver(c, setup.fluid);
+  const int n_lid = solver.lid_panel_count();
   const double seconds_rankine = watch.seconds();
   log.info(stage, "fluid mesh: " + std::to_string(solver.mesh().panel_count()) + " panels, " +
                       std::to_string(n_lid) + " lid panels, symmetry " +

@@ -98,6 +98,8 @@ TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log
     return u;
   };
   t.centroid_modes = Eigen::MatrixXd::Zero(3 * np, nm);
+  const int nn = t.fluid.node_count();
+  t.node_modes = Eigen::MatrixXd::Zero(3 * nn, nm);
   double h_modes = 0, max_target_distance = 0;
   std::string mode_text = "rigid modes only: set exactly at the panels";
   if (nm > nr) {
@@ -110,7 +112,9 @@ TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log
     mo.smoothing.beta = sp.displacement_beta;
     const SmoothingTransfer modes(SmoothingMesh(domain, grids_for_size(domain, h_modes)), sources,
                                   targets, mo);
-    t.centroid_modes = transfer_mode_shapes(modes, m.modes.shapes, t.source_nodes).topRows(3 * np);
+    const Eigen::MatrixXd all = transfer_mode_shapes(modes, m.modes.shapes, t.source_nodes);
+    t.centroid_modes = all.topRows(3 * np);
+    t.node_modes = all.bottomRows(3 * nn);
     max_target_distance = modes.summary().max_target_distance;
     mode_text = std::to_string(ns) + " structural nodes -> " + std::to_string(np) + " panels; " +
                 modes.summary().text();
@@ -127,6 +131,8 @@ TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log
       }
       t.centroid_modes.block<3, 1>(3 * p, j) = u;
     }
+    for (int q = 0; q < nn; ++q)
+      t.node_modes.block<3, 1>(3 * q, j) = rigid_value(j, t.fluid.nodes.row(q).transpose());
     t.rigid_normal_error(j) = big > 0 ? err / big : 0.0;
   }
   t.mode_normals.resize(np, nm);

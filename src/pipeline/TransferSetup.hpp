@@ -26,6 +26,8 @@ struct TransferSetup {
   std::vector<int> wetted_elements, source_nodes;
   // Modes at the fluid panels: (3 n_panels) x n_modes, row 3 c + k = component k at centroid c.
   Eigen::MatrixXd centroid_modes;
+  // The same at the fluid mesh's nodes: (3 n_nodes) x n_modes (for the VTU of the modes).
+  Eigen::MatrixXd node_modes;
   // psi_j . n at the centroids, n out of the body (PanelSolver's mode_normals): n_panels x n_modes.
   Eigen::MatrixXd mode_normals;
   // The rigid modes' transfer error: max |transferred - exact| psi . n over the panels, relative
