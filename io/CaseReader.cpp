@@ -532,8 +532,7 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
       if (z.size() != 1 && static_cast<int>(z.size()) != c.flexible_modes)
         throw InputError(r.where(r.node("structural_damping")),
                          "[response] structural_damping has " + std::to_string(z.size()) +
-                             " ratios for " + std::to_string(c.flexible_modes) +
-                             " flexible modes",
+                             " ratios for " + std::to_string(c.flexible_modes) + " flexible modes",
                          "give one ratio for every flexible mode, or one number for all");
     }
     r.finish();

@@ -59,7 +59,7 @@ std::vector<int> wetted_elements_of(const CaseSpec& c, const SurfaceMesh& s, dou
 
 }  // namespace
 
-TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log) {
+TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log& log) {
   const std::string stage = "transfer";
   Stopwatch watch;
   TransferSetup t;
@@ -149,34 +149,46 @@ TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log
                         : std::string()) +
                " (" + fmt("%.2f", seconds_modes) + " s)");
 
+  t.summary = {
+      {"structural_source_nodes", ns},
+      {"wetted_structural_elements", static_cast<long long>(t.wetted_elements.size())},
+      {"fluid_panels", np},
+      {"mode_smoothing_element_size_m", h_modes},
+      {"rigid_mode_normal_error_of_the_transfer", detail::json_array(t.rigid_normal_error)},
+      {"max_fluid_point_distance_m", max_target_distance},
+      {"seconds", {{"modes", seconds_modes}}}};
+  return t;
+}
+
+void add_pressure_transfer(const CaseSpec& c, const ModesOutcome& m, TransferSetup& t, Log& log) {
   // Pressures: fluid -> structure, 4 panels per smoothing element (the seed's choice).
-  watch = Stopwatch();
+  Stopwatch watch;
+  const SurfaceMesh& s = m.model.mesh;
+  const SmoothingSpec& sp = c.smoothing;
+  const ParametricDomain domain = build_parametric_domain(c);
   PressureTransferOptions po;
   po.method = method_of(c);
   po.smoothing.alpha = sp.pressure_alpha;
   po.smoothing.beta = sp.pressure_beta;
   po.lambda = sp.lambda;
-  const double h_pressure = smoothing_size_for_ratio(domain, np, 4.0);
+  const double h_pressure = smoothing_size_for_ratio(domain, t.fluid.element_count(), 4.0);
   // Mesh nodes come first among the FE nodes (then the quadrilaterals' centres).
   StructuralSurface st{s, t.wetted_elements,
                        translations_of(m.modes.shapes).topRows(3 * s.node_count())};
   t.pressure = std::make_unique<PressureTransfer>(
       SmoothingMesh(domain, grids_for_size(domain, h_pressure)),
       fluid_panels(t.fluid, t.centroid_modes), std::move(st), po);
-  log.info(stage, "pressures to the structure: " + t.pressure->summary().text() + " (" +
-                      fmt("%.2f", watch.seconds()) + " s)");
+  log.info("transfer", "pressures to the structure: " + t.pressure->summary().text() + " (" +
+                           fmt("%.2f", watch.seconds()) + " s)");
+  t.summary["pressure_smoothing_element_size_m"] = h_pressure;
+  t.summary["pressure_method"] = to_string(po.method);
+  t.summary["lambda"] = po.lambda;
+  t.summary["seconds"]["pressure_setup"] = watch.seconds();
+}
 
-  t.summary = {
-      {"structural_source_nodes", ns},
-      {"wetted_structural_elements", static_cast<long long>(t.wetted_elements.size())},
-      {"fluid_panels", np},
-      {"mode_smoothing_element_size_m", h_modes},
-      {"pressure_smoothing_element_size_m", h_pressure},
-      {"pressure_method", to_string(po.method)},
-      {"lambda", po.lambda},
-      {"rigid_mode_normal_error_of_the_transfer", detail::json_array(t.rigid_normal_error)},
-      {"max_fluid_point_distance_m", max_target_distance},
-      {"seconds", {{"modes", seconds_modes}, {"pressure_setup", watch.seconds()}}}};
+TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log) {
+  TransferSetup t = build_mode_transfer(c, m, log);
+  add_pressure_transfer(c, m, t, log);
   return t;
 }
 

@@ -41,5 +41,10 @@ struct TransferSetup {
 // parametric patches, when no structural element is wetted, or for bad [smoothing] settings.
 // The structural mesh is modes.model.mesh (rigid cases too: their surface mesh and rigid modes).
 TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& modes, Log& log);
+// The two halves: everything but `pressure`, then the pressure transfer of c's [smoothing] method
+// on that set-up (one mode transfer can serve several methods).
+TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& modes, Log& log);
+void add_pressure_transfer(const CaseSpec& c, const ModesOutcome& modes, TransferSetup& setup,
+                           Log& log);
 
 }  // namespace flexwave

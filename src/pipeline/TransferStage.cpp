@@ -26,7 +26,7 @@ using cd = std::complex<double>;
 
 struct Method {
   const char* name;  // the case file's spelling
-  std::unique_ptr<TransferSetup> setup;
+  std::unique_ptr<PressureTransfer> pressure;
   std::string failure;
   double worst = 0;  // max over fields of max_i |F_struct - F_fluid| / max_i |F_fluid|
 };
@@ -46,28 +46,32 @@ int run_transfer(const CaseSpec& c, const std::string& toml_text, const RunOptio
   mo.write_mode_shapes = false;
   const ModesOutcome m = run_modes_stage(c, dir, log, mo);
 
-  // One transfer set-up per method; a method that cannot be set up on these meshes (GF-S with
-  // beta = 0 on a 4:1 mesh is singular, for one) is reported and the others go on.
+  // One mode transfer; one pressure transfer per method. A method that cannot be set up on these
+  // meshes (GF-S with beta = 0 on a 4:1 mesh is singular, for one) is reported and the others go
+  // on.
+  TransferSetup base = build_mode_transfer(c, m, log);
+  const nlohmann::json mode_summary = base.summary;  // before any method adds its own keys
   std::vector<Method> methods;
   for (const char* name : {"pure", "GF-S", "GF-F", "LF-S"}) {
     Method me{name, nullptr, "", 0.0};
     CaseSpec cm = c;
     cm.smoothing.method = name;
     try {
-      me.setup = std::make_unique<TransferSetup>(build_transfers(cm, m, log));
+      add_pressure_transfer(cm, m, base, log);
+      me.pressure = std::move(base.pressure);
     } catch (const std::exception& e) {
       me.failure = e.what();
       log.warning(stage, std::string(name) + " cannot be set up: " + e.what());
     }
     methods.push_back(std::move(me));
   }
-  const TransferSetup* first = nullptr;
-  for (const Method& me : methods)
-    if (me.setup && !first) first = me.setup.get();
-  if (!first) {
+  bool any = false;
+  for (const Method& me : methods) any = any || me.pressure != nullptr;
+  if (!any) {
     log.warning(stage, "no pressure-transfer method could be set up");
     return 1;
   }
+  const TransferSetup* first = &base;
 
   // The transferred modes on the fluid mesh.
   const int nm = static_cast<int>(first->mode_normals.cols());
@@ -101,8 +105,8 @@ int run_transfer(const CaseSpec& c, const std::string& toml_text, const RunOptio
         if (nh > 0) p.rightCols(nh) = iwr * (f.incident_potential + f.scattered_potential);
         auto& out = rows[static_cast<std::size_t>(t.index)];
         for (std::size_t k = 0; k < methods.size(); ++k) {
-          if (!methods[k].setup) continue;
-          const PressureTransferResult r = methods[k].setup->pressure->apply(p);
+          if (!methods[k].pressure) continue;
+          const PressureTransferResult r = methods[k].pressure->apply(p);
           worst[static_cast<std::size_t>(t.index)][k] = r.work_mismatch.maxCoeff();
           for (int fld = 0; fld < nm + nh; ++fld) {
             const bool rad = fld < nm;
@@ -145,9 +149,9 @@ int run_transfer(const CaseSpec& c, const std::string& toml_text, const RunOptio
   for (std::size_t k = 0; k < methods.size(); ++k) {
     Method& me = methods[k];
     nlohmann::json j;
-    if (me.setup) {
+    if (me.pressure) {
       for (const auto& w : worst) me.worst = std::max(me.worst, w[k]);
-      j = {{"setup", me.setup->pressure->summary().text()},
+      j = {{"setup", me.pressure->summary().text()},
            {"worst_generalized_force_difference", me.worst}};
       std::printf("   %-5s structural vs fluid generalized forces: worst %.3f %%\n", me.name,
                   100 * me.worst);
@@ -157,7 +161,7 @@ int run_transfer(const CaseSpec& c, const std::string& toml_text, const RunOptio
     }
     s["methods"][me.name] = j;
   }
-  s["transfer"] = first->summary;
+  s["transfer"] = mode_summary;
   s["timing_s"] = log.elapsed();
   write_json(dir / "transfer" / "summary.json", s);
   std::printf("   results in %s (%.1f s)\n", (dir / "transfer").string().c_str(), log.elapsed());

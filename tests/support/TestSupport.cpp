@@ -5,7 +5,21 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <gtest/gtest.h>
+
+#include "core/Error.hpp"
+
 namespace flexwave::test {
+
+std::string input_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError thrown";
+  return {};
+}
 
 double relative_error(double value, double reference) {
   return std::abs(value - reference) / std::abs(reference);

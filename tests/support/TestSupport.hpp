@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ CsvData read_reference_csv(const std::filesystem::path& path);
 std::filesystem::path source_dir();  // the repository root
 std::filesystem::path shared_dir();  // ../shared beside it
 std::filesystem::path refs_dir();    // ../shared/refs
+// The message of the flexwave::InputError that f throws; a test failure (and "") if it throws none.
+std::string input_error_of(const std::function<void()>& f);
 // A fresh empty temporary directory for one test.
 std::filesystem::path fresh_temp_dir(const std::string& name);
 

@@ -92,15 +92,7 @@ void expect_outward_box(const SurfaceMesh& m, const Eigen::Vector3d& centre) {
   EXPECT_NEAR(area, 5.0, 1e-12);
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return {};
-}
+std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
 
 TEST(MeshImporters, GdfReadsTheFullBox) {
   const SurfaceMesh m = read_surface_mesh(data("box.gdf"));

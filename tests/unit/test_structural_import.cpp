@@ -22,15 +22,7 @@ std::filesystem::path data(const std::string& name) {
   return test::source_dir() / "tests" / "data" / "structure" / name;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError thrown";
-  return {};
-}
+std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
 
 // Nodes 1-8 of plate.inp, in file order.
 Eigen::MatrixX3d plate_nodes() {
