@@ -8,11 +8,13 @@
 // since the machine is shared (docs/PERFORMANCE.md).
 //
 //   build/bench/bench_panel_solver --panels 4000 [--repeat 3] [--rotate 0.1234] [--lid]
-//       [--lid-rings 0] [--no-symmetry] [--no-lu] [--ka 1] [--profile]
+//       [--lid-rings 0] [--no-symmetry] [--no-lu] [--double-lu] [--ka 1] [--profile]
 //
 // --rotate: angle (rad) by which the hemisphere's nodes are turned about z; the default 0.1234
 // (irrational against the panel spacing) leaves no plane of symmetry, 0 keeps the planes y = 0
 // and x = 0. --no-symmetry (only when PanelOptions has use_symmetry) turns their use off.
+// --double-lu: the solver's factorisation in double precision (zgetrf) instead of its default,
+// single precision with refinement in double (PanelOptions::mixed_precision_lu).
 // --profile: counts the wave-part quadrature points per tier (one-point, far rule, subdivided)
 // as PanelSolver chooses them and times wave_green on a sample of those very point pairs, one
 // thread, to split the assembly into Green-function work and the rest.
@@ -213,7 +215,7 @@ Profile profile_assembly(const std::vector<flexwave::PanelGeometry>& panels,
 int main(int argc, char** argv) {
   int target = 4000, repeat = 3, lid_rings = 0;
   double rotate = 0.1234, ka = 1.0;
-  bool lid = false, no_symmetry = false, profile = false, lu = true;
+  bool lid = false, no_symmetry = false, profile = false, lu = true, double_lu = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--panels" && i + 1 < argc)
@@ -233,12 +235,15 @@ int main(int argc, char** argv) {
       no_symmetry = true;
     else if (a == "--no-lu")
       lu = false;
+    else if (a == "--double-lu")
+      double_lu = true;
     else if (a == "--profile")
       profile = true;
     else {
-      std::fprintf(stderr,
-                   "usage: bench_panel_solver --panels N [--repeat R] [--rotate RAD] [--lid] "
-                   "[--lid-rings L] [--no-symmetry] [--no-lu] [--ka KA] [--profile]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_panel_solver --panels N [--repeat R] [--rotate RAD] [--lid] "
+          "[--lid-rings L] [--no-symmetry] [--no-lu] [--double-lu] [--ka KA] [--profile]\n");
       return 2;
     }
   }
@@ -257,6 +262,7 @@ int main(int argc, char** argv) {
   const bool sym_x = flexwave::has_symmetry_plane(mesh0, 1, 1e-9);
 
   flexwave::PanelOptions o;
+  o.mixed_precision_lu = !double_lu;
   const bool has_sym_option = set_symmetry(o, !no_symmetry);
   if (no_symmetry && !has_sym_option)
     std::fprintf(stderr, "note: this PanelOptions has no use_symmetry; --no-symmetry ignored\n");
@@ -307,8 +313,11 @@ int main(int argc, char** argv) {
       rss_solver = std::max(rss_solver, peak_rss_mb());
       if (r == 0) planes_used = symmetry_in_use(solver);
       if (r == 0)
-        std::printf("# check: A33 = %.6g kg, B33 = %.6g N s/m, rcond %.3g\n", fr.added_mass(2, 2),
-                    fr.damping(2, 2), fr.reciprocal_condition);
+        std::printf(
+            "# check: A33 = %.9g kg, B33 = %.9g N s/m, rcond %.3g; LU %s, refinement sweeps %d, "
+            "double fall-backs %d\n",
+            fr.added_mass(2, 2), fr.damping(2, 2), fr.reciprocal_condition,
+            double_lu ? "double" : "mixed", fr.refinement_sweeps, fr.double_factorisations);
     }
     double lu_cpu = 0.0, norm = 0.0, gecon = 0.0;
     t_lu.push_back(lu ? bare_lu_seconds(n, 1234u + static_cast<unsigned>(r), lu_cpu, norm, gecon)
@@ -335,11 +344,12 @@ int main(int argc, char** argv) {
       "\"solution_s\": %.3f, \"total_s\": %.3f, \"bare_lu_s\": %.3f, \"total_over_lu\": %.2f, "
       "\"norm_s\": %.3f, \"gecon_s\": %.3f, \"total_cpu_s\": %.3f, \"bare_lu_cpu_s\": %.3f, "
       "\"load\": %.2f, "
-      "\"solver_peak_rss_mb\": %.0f, \"omp_threads\": %d, \"blas_core\": \"%s\"}\n",
+      "\"solver_peak_rss_mb\": %.0f, \"omp_threads\": %d, \"blas_core\": \"%s\", \"lu\": \"%s\"}\n",
       repeat, n, n_lid, has_sym_option ? (symmetry_on ? "on" : "off") : "absent",
       planes_used.c_str(), median(t_pre), median(t_asm), median(t_fac), median(t_sol), tot_med,
       lu_med, lu_med > 0 ? tot_med / lu_med : 0.0, median(t_norm), median(t_gecon), median(c_tot),
-      median(c_lu), median(loads), rss_solver, omp_get_max_threads(), blas_core().c_str());
+      median(c_lu), median(loads), rss_solver, omp_get_max_threads(), blas_core().c_str(),
+      double_lu ? "double" : "mixed");
 
   if (profile) {
     std::vector<flexwave::PanelGeometry> all = mesh0.panels;

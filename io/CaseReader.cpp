@@ -467,6 +467,8 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
     if (!c.fluid_lid && r.has("lid_rings"))
       throw InputError(r.where(r.node("lid_rings")), "[fluid] lid_rings is given but lid = false",
                        "remove lid_rings, or set lid = true");
+    c.fluid_mixed_precision_lu =
+        r.string("lu_precision", std::string("mixed"), {"mixed", "double"}) == "mixed";
     r.finish();
   }
 

@@ -453,7 +453,9 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
   lu.reserve(static_cast<std::size_t>(ng));
   r.reciprocal_condition = 1.0;
   for (int c = 0; c < ng; ++c) {
-    lu.emplace_back(std::move(at[static_cast<std::size_t>(c)]), true);
+    lu.emplace_back(std::move(at[static_cast<std::size_t>(c)]), true,
+                    options_.mixed_precision_lu ? LuPrecision::mixed
+                                                : LuPrecision::double_precision);
     r.reciprocal_condition = std::min(r.reciprocal_condition, lu.back().reciprocal_condition());
   }
   r.seconds_factorisation = seconds_since(t0);
@@ -467,6 +469,10 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
     for (int rr = 0; rr < nr; ++rr)  // body and lid representatives
       for (int e = 0; e < ng; ++e)
         phi.row(image_[static_cast<std::size_t>(rr * ng + e)]) += chi(c, e) * pc.row(rr);
+  }
+  for (const ComplexLu& l : lu) {
+    r.refinement_sweeps = std::max(r.refinement_sweeps, l.refinement_sweeps());
+    if (options_.mixed_precision_lu && l.uses_double_factors()) ++r.double_factorisations;
   }
   r.radiation_potential = phi.topLeftCorner(n, nm);
   r.scattered_potential = phi.topRightCorner(n, nh);

@@ -64,6 +64,11 @@ struct PanelOptions {
   // of N/2 or N/4 unknowns; any right-hand side is split into the classes and the solution put
   // back together, so results are those of the full mesh.
   bool use_symmetry = true;
+  // Factorise the influence matrix in single precision and refine every solution to double
+  // precision (ComplexLu, LuPrecision::mixed: about half the LU time, the double backward error;
+  // it falls back to the double factorisation by itself where refinement does not converge).
+  // false: zgetrf throughout.
+  bool mixed_precision_lu = true;
   void validate() const;  // throws InputError
 };
 
@@ -83,6 +88,10 @@ struct FrequencyResult {
   Eigen::MatrixXcd excitation_pressure;  // n_modes x n_headings, per m of wave amplitude
   Eigen::MatrixXcd excitation_haskind;   // same, by the Haskind relation
   double reciprocal_condition = 0.0;     // of the influence matrix
+  // Mixed-precision LU: the most refinement sweeps a class's solve took, and the number of classes
+  // that fell back to the double factorisation (0 and 0 with mixed_precision_lu off).
+  int refinement_sweeps = 0;
+  int double_factorisations = 0;
   double seconds_assembly = 0.0, seconds_factorisation = 0.0, seconds_solution = 0.0;
 };
 

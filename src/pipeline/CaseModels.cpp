@@ -128,6 +128,7 @@ PanelSolver build_panel_solver(const CaseSpec& c, const SurfaceMesh& wetted) {
   PanelOptions po;
   po.water_density = c.water_density;
   po.gravity = c.gravity;
+  po.mixed_precision_lu = c.fluid_mixed_precision_lu;
   return PanelSolver(std::move(mesh), po, std::move(lid));
 }
 

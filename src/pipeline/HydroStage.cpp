@@ -170,6 +170,7 @@ HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out
   PanelOptions po;
   po.water_density = c.water_density;
   po.gravity = c.gravity;
+  po.mixed_precision_lu = c.fluid_mixed_precision_lu;
   const PanelSolver solver(std::move(mesh), po, std::move(lid));
   const Eigen::MatrixXd normals = solver.rigid_mode_normals(origin);
   const double seconds_rankine = watch.seconds();
@@ -192,6 +193,7 @@ HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out
   nlohmann::json haskind_by_period = nlohmann::json::array();
   double seconds_assembly = 0, seconds_factorisation = 0, seconds_solution = 0, seconds_motion = 0;
   double min_rcond_fluid = 1.0, min_rcond_motion = 1.0;
+  int max_refinement_sweeps = 0, double_factorisations = 0;
   int longest = 0;
   for (int k = 1; k < nf; ++k)
     if (c.periods[static_cast<std::size_t>(k)] > c.periods[static_cast<std::size_t>(longest)])
@@ -207,6 +209,8 @@ HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out
     seconds_factorisation += r.seconds_factorisation;
     seconds_solution += r.seconds_solution;
     min_rcond_fluid = std::min(min_rcond_fluid, r.reciprocal_condition);
+    max_refinement_sweeps = std::max(max_refinement_sweeps, r.refinement_sweeps);
+    double_factorisations += r.double_factorisations;
 
     for (int i = 0; i < kModes; ++i)
       for (int j = 0; j < kModes; ++j)
@@ -340,6 +344,9 @@ HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out
                       {"heave_excitation_over_rho_g_awp", long_force}};
   s["min_reciprocal_condition"] = {{"influence_matrix", min_rcond_fluid},
                                    {"equation_of_motion", min_rcond_motion}};
+  s["influence_lu"] = {{"precision", c.fluid_mixed_precision_lu ? "mixed" : "double"},
+                       {"max_refinement_sweeps", max_refinement_sweeps},
+                       {"double_fallbacks", double_factorisations}};
   s["conventions"] =
       "modes 1..6 surge, sway, heave, roll, pitch, yaw about the origin; complex values are "
       "phasors of exp(-i omega t) per m of wave amplitude: value(t) = Re{(re + i im) exp(-i omega "

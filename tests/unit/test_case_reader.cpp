@@ -267,6 +267,11 @@ TEST(CaseReader, FluidLidKeys) {
               HasSubstr("[fluid] key 'lid_rings' = -1 is out of range"));
   EXPECT_THAT(parse_error(with("lid = false\nlid_rings = 4")),
               HasSubstr("[fluid] lid_rings is given but lid = false"));
+  EXPECT_TRUE(d.fluid_mixed_precision_lu);  // mixed by default
+  EXPECT_FALSE(flexwave::parse_case(with("lu_precision = \"double\""), "case.toml",
+                                    flexwave::test::source_dir())
+                   .fluid_mixed_precision_lu);
+  EXPECT_THAT(parse_error(with("lu_precision = \"single\"")), HasSubstr("lu_precision"));
 }
 
 TEST(CaseReader, ZeroOrNegativePeriod) {
