@@ -269,21 +269,51 @@ class TableReader {
   std::set<std::string> allowed_;
 };
 
+// The reading options of a mesh or model file: format, scale, up, mirror_x, mirror_y,
+// merge_triangles (models:
+// format only; a structural model's thicknesses and masses are in the file's units).
+void read_mesh_file_options(TableReader& r, MeshSource& m, bool model) {
+  const std::vector<std::string> formats =
+      model
+          ? std::vector<std::string>{"abaqus", "nastran"}
+          : std::vector<std::string>{"gdf", "nemoh", "pnl", "gmsh", "abaqus", "nastran", "assimp"};
+  m.format = r.string("format", std::string{}, formats);
+  if (model) return;
+  m.scale = r.number("scale", 1.0, kPositive, "(metres per file unit)");
+  m.up = r.string("up", std::string("+z"), {"+x", "-x", "+y", "-y", "+z", "-z", "x", "y", "z"});
+  m.mirror_x = r.boolean("mirror_x", false);
+  m.mirror_y = r.boolean("mirror_y", false);
+  m.merge_triangles = r.boolean("merge_triangles", false);
+}
+
+// [structure] or [fluid]: exactly one of generator = NAME, mesh = FILE and (structure only)
+// model = FILE. Relative paths start at base_dir.
 MeshSource read_mesh_source(TableReader& r, const std::filesystem::path& base_dir,
                             const std::string& section, bool allow_generator_params) {
   MeshSource m;
-  const bool has_gen = r.has("generator"), has_file = r.has("mesh");
-  if (has_gen == has_file)
+  const bool structure = section == "structure";
+  const int given = int(r.has("generator")) + int(r.has("mesh")) + int(structure && r.has("model"));
+  if (given != 1)
     throw InputError(
-        r.where(), "[" + section + "] needs exactly one of 'generator' and 'mesh'",
-        "give generator = \"" + generator_names() + "\" (one of them) or mesh = \"FILE\"");
-  if (has_file) {
-    const std::string f = r.string("mesh", std::nullopt);
+        r.where(),
+        "[" + section + "] needs exactly one of " +
+            (structure ? std::string("'generator', 'mesh' and 'model'")
+                       : std::string("'generator' and 'mesh'")),
+        "give generator = \"" + generator_names() + "\" (one of them), mesh = \"FILE\"" +
+            (structure ? std::string(" (geometry; sections from [[structure.sets]]) or model = "
+                                     "\"FILE.inp|.bdf\" (materials and sections from the file)")
+                       : std::string()));
+  for (const char* key : {"mesh", "model"}) {
+    if (!r.has(key) || (!structure && std::string(key) == "model")) continue;
+    const std::string f = r.string(key, std::nullopt);
     m.file = std::filesystem::path(f).is_absolute() ? std::filesystem::path(f) : base_dir / f;
+    m.is_model = std::string(key) == "model";
     if (!std::filesystem::exists(m.file))
-      throw InputError(r.where(r.node("mesh")),
-                       "mesh file '" + m.file.string() + "' does not exist",
+      throw InputError(r.where(r.node(key)),
+                       std::string(m.is_model ? "model" : "mesh") + " file '" + m.file.string() +
+                           "' does not exist",
                        "check the path (relative paths start at the case directory)");
+    read_mesh_file_options(r, m, m.is_model);
     return m;
   }
   std::vector<std::string> names;
@@ -295,6 +325,41 @@ MeshSource read_mesh_source(TableReader& r, const std::filesystem::path& base_di
       m.parameters[p.name] = r.number(p.name, p.default_value, p.range, p.unit);
   }
   return m;
+}
+
+// One [[patches]] entry; the extents (length, beam, draft) only where the type uses them.
+PatchSpec read_patch(TableReader& r) {
+  PatchSpec p;
+  p.type = r.string("type", std::nullopt, {"plane", "cylinder", "polar", "sphere", "wigley"});
+  p.groups = r.strings("groups");
+  p.origin = r.vec3("origin", Eigen::Vector3d::Zero());
+  p.axis = r.vec3("axis", Eigen::Vector3d::UnitZ());
+  if (!(p.axis.norm() > 0.0))
+    throw InputError(r.where(r.node("axis")), "[patches] axis must not be zero");
+  p.axis.normalize();
+  const bool curved = p.type == "cylinder" || p.type == "polar" || p.type == "sphere";
+  p.radius = r.number("radius", curved ? std::nullopt : std::optional<double>(0.0),
+                      curved ? kPositive : kNonNegative, "m");
+  const bool box_like = p.type == "plane" || p.type == "wigley";
+  const auto extent = [&](const char* key, bool used) {
+    if (!r.has(key)) return 0.0;
+    if (!used)
+      throw InputError(
+          r.where(r.node(key)),
+          "[patches] key '" + std::string(key) + "' is not used by a '" + p.type + "' patch",
+          "plane and wigley patches take length, beam, draft; a cylinder patch "
+          "takes length and draft; remove it");
+    return r.number(key, std::nullopt, kPositive, "m");
+  };
+  p.length = extent("length", box_like || p.type == "cylinder");
+  p.beam = extent("beam", box_like);
+  p.draft = extent("draft", box_like || p.type == "cylinder");
+  if (p.type == "cylinder" && p.draft > p.radius)
+    throw InputError(r.where(r.node("draft")),
+                     "[patches] a cylinder patch's draft is larger than its radius",
+                     "give 0 < draft <= radius (the axis at z = radius - draft)");
+  r.finish();
+  return p;
 }
 
 }  // namespace
@@ -390,7 +455,7 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
         c.sets.push_back(e);
       }
     }
-    if (!c.rigid && c.sets.empty())
+    if (!c.rigid && c.sets.empty() && !c.structure.is_model)
       throw InputError(r.where(), "[structure] has no [[structure.sets]]",
                        "give thickness and material for each element set of the mesh");
     r.finish();
@@ -492,18 +557,7 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
   if (const toml::array* patches = top.array_of_tables("patches")) {
     for (const toml::node& n : *patches) {
       TableReader r(*n.as_table(), "[patches]", file);
-      PatchSpec p;
-      p.type = r.string("type", std::nullopt, {"plane", "cylinder", "polar", "sphere", "wigley"});
-      p.groups = r.strings("groups");
-      p.origin = r.vec3("origin", Eigen::Vector3d::Zero());
-      p.axis = r.vec3("axis", Eigen::Vector3d::UnitZ());
-      if (!(p.axis.norm() > 0.0))
-        throw InputError(r.where(r.node("axis")), "[patches] axis must not be zero");
-      p.axis.normalize();
-      const bool curved = p.type == "cylinder" || p.type == "polar" || p.type == "sphere";
-      p.radius = r.number("radius", curved ? std::nullopt : std::optional<double>(0.0),
-                          curved ? kPositive : kNonNegative, "m");
-      r.finish();
+      const PatchSpec p = read_patch(r);
       c.patches.push_back(p);
     }
   }

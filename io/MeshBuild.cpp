@@ -1,5 +1,6 @@
 #include "io/MeshBuild.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -100,6 +101,62 @@ void mirror_append(SurfaceMesh& mesh, int axis) {
           image[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(c - 1 - k)])];
     mesh.elements.push_back(r);
   }
+}
+
+int merge_triangle_pairs(SurfaceMesh& mesh) {
+  const auto point = [&](int v) -> Eigen::Vector3d { return mesh.nodes.row(v).transpose(); };
+  // Each triangle rotated to (r, p, q) with p -> q its longest edge.
+  struct Tri {
+    int r, p, q;
+  };
+  std::vector<Tri> tri(mesh.elements.size(), Tri{-1, -1, -1});
+  std::map<std::pair<int, int>, std::vector<int>> by_edge;
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
+    const MeshElement& el = mesh.elements[e];
+    if (!el.is_triangle()) continue;
+    int best = 0;
+    double longest = -1;
+    for (int k = 0; k < 3; ++k) {
+      const double l = (point(el.nodes[static_cast<std::size_t>(k)]) -
+                        point(el.nodes[static_cast<std::size_t>((k + 1) % 3)]))
+                           .norm();
+      if (l > longest) {
+        longest = l;
+        best = k;
+      }
+    }
+    tri[e] = {el.nodes[static_cast<std::size_t>((best + 2) % 3)],
+              el.nodes[static_cast<std::size_t>(best)],
+              el.nodes[static_cast<std::size_t>((best + 1) % 3)]};
+    by_edge[{std::min(tri[e].p, tri[e].q), std::max(tri[e].p, tri[e].q)}].push_back(
+        static_cast<int>(e));
+  }
+  const auto normal = [&](int a, int b, int c) {
+    return Eigen::Vector3d((point(b) - point(a)).cross(point(c) - point(a)));
+  };
+  std::vector<char> drop(mesh.elements.size(), 0);
+  int made = 0;
+  for (const auto& [edge, list] : by_edge) {
+    if (list.size() != 2) continue;
+    const std::size_t e1 = static_cast<std::size_t>(list[0]),
+                      e2 = static_cast<std::size_t>(list[1]);
+    const Tri a = tri[e1], b = tri[e2];
+    if (mesh.elements[e1].group != mesh.elements[e2].group || a.p != b.q || a.q != b.p) continue;
+    const Eigen::Vector3d n1 = normal(a.r, a.p, a.q), n2 = normal(b.r, b.p, b.q);
+    if (!(n1.norm() > 0) || !(n2.norm() > 0) || n1.normalized().dot(n2.normalized()) < 1 - 5e-13)
+      continue;
+    // Quad r1, p, r2, q: convex when both triangles of the other diagonal face the same way.
+    if (normal(a.r, a.p, b.r).dot(n1) <= 0 || normal(a.r, b.r, a.q).dot(n1) <= 0) continue;
+    MeshElement& q = mesh.elements[e1];
+    q.nodes = {a.r, a.p, b.r, a.q};
+    drop[e2] = 1;
+    ++made;
+  }
+  std::vector<MeshElement> kept;
+  for (std::size_t e = 0; e < mesh.elements.size(); ++e)
+    if (!drop[e]) kept.push_back(mesh.elements[e]);
+  mesh.elements = std::move(kept);
+  return made;
 }
 
 }  // namespace flexwave::meshbuild

@@ -39,4 +39,9 @@ class MeshBuilder {
 // of the plane are shared with their image (and put on it).
 void mirror_append(SurfaceMesh& mesh, int axis);
 
+// Joins pairs of triangles into quadrilaterals (a triangulated quad mesh, e.g. from STL, back to
+// its quads): two triangles of one group whose longest edges are the same edge, run in opposite
+// senses, with normals within 1e-6 rad and a convex union. Returns the number of quads made.
+int merge_triangle_pairs(SurfaceMesh& mesh);
+
 }  // namespace flexwave::meshbuild

@@ -633,7 +633,7 @@ SurfaceMesh read_gmsh_mesh(std::istream& in, const std::string& filename) {
 
 SurfaceMesh read_surface_mesh(const std::filesystem::path& path, const MeshReadOptions& options) {
   options.validate();
-  const MeshFormat format = detect_mesh_format(path);
+  const MeshFormat format = options.format ? *options.format : detect_mesh_format(path);
   SurfaceMesh mesh;
   if (format == MeshFormat::assimp) {
     mesh = read_assimp_mesh(path);
@@ -666,7 +666,24 @@ SurfaceMesh read_surface_mesh(const std::filesystem::path& path, const MeshReadO
     }
   }
   apply_mesh_options(mesh, options);
+  if (options.mirror_x) mirror_append(mesh, 0);
+  if (options.mirror_y) mirror_append(mesh, 1);
+  if (options.merge_triangles) meshbuild::merge_triangle_pairs(mesh);
   return mesh;
+}
+
+MeshFormat parse_mesh_format(const std::string& text, const std::string& where) {
+  const std::string t = textparse::trim(text);
+  if (t == "gdf") return MeshFormat::wamit_gdf;
+  if (t == "nemoh") return MeshFormat::nemoh;
+  if (t == "pnl") return MeshFormat::hams_pnl;
+  if (t == "gmsh") return MeshFormat::gmsh;
+  if (t == "abaqus") return MeshFormat::abaqus;
+  if (t == "nastran") return MeshFormat::nastran;
+  if (t == "assimp") return MeshFormat::assimp;
+  throw InputError(where, "mesh format '" + text + "' is not known",
+                   "write gdf, nemoh, pnl, gmsh, abaqus, nastran or assimp (STL, OBJ, PLY, OFF, "
+                   "glTF), or leave it out to choose by content");
 }
 
 SurfaceMesh read_mesh_file(const std::filesystem::path& path) { return read_surface_mesh(path); }

@@ -24,6 +24,7 @@
 
 #include <filesystem>
 #include <istream>
+#include <optional>
 #include <string>
 
 #include "core/SurfaceMesh.hpp"
@@ -34,17 +35,28 @@ namespace flexwave {
 // orientation is kept) to put it on +z.
 enum class UpAxis { plus_x, minus_x, plus_y, minus_y, plus_z, minus_z };
 
+enum class MeshFormat { wamit_gdf, nemoh, hams_pnl, gmsh, abaqus, nastran, assimp };
+
 struct MeshReadOptions {
-  double scale = 1.0;          // file units -> metres, > 0 (0.001 for a mesh in mm)
-  UpAxis up = UpAxis::plus_z;  // the file's up axis
-  void validate() const;       // throws InputError for scale <= 0 or not finite
+  double scale = 1.0;                // file units -> metres, > 0 (0.001 for a mesh in mm)
+  UpAxis up = UpAxis::plus_z;        // the file's up axis
+  std::optional<MeshFormat> format;  // the reader to use; absent = chosen by content
+  // The file holds half a body: after turning and scaling, mirror it about x = 0 / y = 0 (on top
+  // of the symmetry a .gdf/.dat/.pnl header declares).
+  bool mirror_x = false, mirror_y = false;
+  // Join triangle pairs that form planar convex quads (a quad mesh saved as triangles, e.g. STL)
+  // back into quadrilaterals (meshbuild::merge_triangle_pairs).
+  bool merge_triangles = false;
+  void validate() const;  // throws InputError for scale <= 0 or not finite
 };
 
 // "+z", "z", "-y", ... -> UpAxis; throws InputError(where, ...) for anything else.
 UpAxis parse_up_axis(const std::string& text, const std::string& where);
 
-enum class MeshFormat { wamit_gdf, nemoh, hams_pnl, gmsh, abaqus, nastran, assimp };
 const char* mesh_format_name(MeshFormat f);
+// "gdf", "nemoh", "pnl", "gmsh", "abaqus", "nastran", "assimp" -> MeshFormat; throws
+// InputError(where, ...) for anything else.
+MeshFormat parse_mesh_format(const std::string& text, const std::string& where);
 // The reader for this file, from its first lines and then its extension; throws InputError
 // listing the formats when none fits.
 MeshFormat detect_mesh_format(const std::filesystem::path& path);

@@ -144,3 +144,33 @@ add_test(NAME e2e.transfer_box_outputs
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-transfer/transfer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_transfer.cmake)
 set_tests_properties(e2e.transfer_box_outputs PROPERTIES LABELS "e2e" DEPENDS e2e.transfer_box)
+
+# `flexwave check` (pipeline/CheckCommand.hpp): every case directory passes and prints its
+# checks and effective settings; an overweight box fails with exit code 1; the template of
+# `flexwave print-defaults` is a case that passes.
+foreach(case box box_imported halfcylinder hemisphere barge cylinder)
+  add_test(NAME e2e.check_${case}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:flexwave> -DMODE=case
+            -DCASE=${CMAKE_SOURCE_DIR}/cases/${case} -DCODE=0
+            "-DEXPECT=check PASSED|ok: fluid mesh: normals out of the body|ok: equilibrium: |wetted structural nodes on|[smoothing]|lid = true"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_command.cmake)
+  set_tests_properties(e2e.check_${case} PROPERTIES LABELS "e2e;check" TIMEOUT 300)
+endforeach()
+add_test(NAME e2e.check_imbalance
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:flexwave> -DMODE=case
+          -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/e2e/bad_check_overweight.toml -DCODE=1
+          "-DEXPECT=error: equilibrium: |check FAILED"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_command.cmake)
+add_test(NAME e2e.print_defaults
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:flexwave> -DMODE=defaults
+          -DOUT=${CMAKE_BINARY_DIR}/test-out/print-defaults.toml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_command.cmake)
+set_tests_properties(e2e.check_imbalance e2e.print_defaults PROPERTIES LABELS "e2e;check"
+  TIMEOUT 300)
+# The imported-files box through `flexwave hydro` (the numbers against cases/box are compared in
+# tests/unit/test_imported_case.cpp).
+add_test(NAME e2e.hydro_box_imported
+  COMMAND flexwave hydro ${CMAKE_SOURCE_DIR}/cases/box_imported --quiet
+          --out ${CMAKE_BINARY_DIR}/test-out/hydro-box-imported)
+set_tests_properties(e2e.hydro_box_imported PROPERTIES LABELS "e2e;hydro" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "equilibrium PASSED")

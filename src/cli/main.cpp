@@ -9,6 +9,7 @@
 
 #include "core/Error.hpp"
 #include "io/CaseReader.hpp"
+#include "pipeline/CheckCommand.hpp"
 #include "pipeline/DefaultCase.hpp"
 #include "pipeline/HydroStage.hpp"
 #include "pipeline/HydrostaticsStage.hpp"
@@ -88,11 +89,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   render->add_option("--width", rr.width, "image width, pixels")->capture_default_str();
   render->add_option("--height", rr.height, "image height, pixels")->capture_default_str();
-  CLI::App* check =
-      app.add_subcommand("check", "read and check a case file, print what it sets, run nothing");
+  CLI::App* check = app.add_subcommand(
+      "check",
+      "validate a case without solving: fluid mesh (normals, waterline, closure, quality, panels "
+      "per wavelength), structural mesh (connectivity, quality, sets), patch coverage, "
+      "weight/buoyancy; print the effective settings; exit 1 when a check fails");
   add_case_args(check, check_args);
   CLI::App* show =
       app.add_subcommand("default-case", "print the embedded default case (a commented case.toml)");
+  CLI::App* defaults = app.add_subcommand(
+      "print-defaults", "print a commented case template with every key and its default");
   CLI::App* gens =
       app.add_subcommand("generators", "list the built-in mesh generators and their parameters");
 
@@ -105,6 +111,10 @@ int main(int argc, char** argv) {
   try {
     if (show->parsed()) {
       std::fputs(flexwave::default_case_toml().c_str(), stdout);
+      return 0;
+    }
+    if (defaults->parsed()) {
+      std::fputs(flexwave::case_template().c_str(), stdout);
       return 0;
     }
     if (gens->parsed()) {
@@ -122,14 +132,7 @@ int main(int argc, char** argv) {
     flexwave::RunOptions opt;
     opt.out_dir = a.out_dir;
     opt.quiet = a.quiet;
-    if (check->parsed()) {
-      std::printf(
-          "%s: case '%s' is valid: %zu element sets, %d flexible modes, %zu periods, %zu "
-          "headings\n",
-          c.file.string().c_str(), c.name.c_str(), c.sets.size(), c.flexible_modes,
-          c.periods.size(), c.headings_deg.size());
-      return 0;
-    }
+    if (check->parsed()) return flexwave::run_check(c);
     const std::string text = flexwave::case_text(a.case_path);
     if (hydro->parsed()) return flexwave::run_hydro(c, text, opt);
     if (hydrostatics->parsed()) return flexwave::run_hydrostatics(c, text, opt);

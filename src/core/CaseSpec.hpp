@@ -30,6 +30,18 @@ struct MeshSource {
   std::string generator;                     // "barge", "cylinder", ...; empty when file is set
   std::map<std::string, double> parameters;  // generator parameters (validated by io)
   std::filesystem::path file;                // absolute path of a mesh file, when given
+  // [structure] model = FILE: a structural model (Abaqus .inp / Nastran bulk data) whose
+  // materials, shell sections, element sets and point masses come from the file; false for
+  // mesh = FILE (geometry only, sections from [[structure.sets]]).
+  bool is_model = false;
+  // Mesh-file reading options (docs/CASE_FORMAT.md): the reader ("" = chosen by content; else
+  // gdf, nemoh, pnl, gmsh, abaqus, nastran, assimp), the file units in metres, the file's up axis
+  // ("+z", "-y", ...), and the symmetry of a half mesh: mirrored about x = 0 / y = 0.
+  std::string format;
+  double scale = 1.0;
+  std::string up = "+z";
+  bool mirror_x = false, mirror_y = false;
+  bool merge_triangles = false;  // join triangle pairs of a triangulated quad mesh into quads
 };
 
 struct RigidBodySpec {  // rigid cases: mass properties are given, not computed from a shell model
@@ -51,6 +63,10 @@ struct PatchSpec {   // a parametric patch of the wetted surface (transfer, seed
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   double radius = 0.0;
+  // Extents of a patch of a structure read from a file (0 = not given; generators know theirs):
+  // plane: the box's length (x), beam (y), draft; cylinder: its length (x) and draft (axis at
+  // z = radius - draft); wigley: length, beam, draft.
+  double length = 0.0, beam = 0.0, draft = 0.0;
 };
 
 struct SmoothingSpec {

@@ -123,6 +123,11 @@ void check_patches(const CaseSpec& c, const std::vector<NeededPatch>& needed) {
   for (std::size_t i = 0; i < c.patches.size(); ++i) {
     const PatchSpec& p = c.patches[i];
     const std::string where = c.file.string() + ", [[patches]] entry " + std::to_string(i + 1);
+    if (p.length != 0 || p.beam != 0 || p.draft != 0)
+      throw InputError(
+          where,
+          "gives length, beam or draft, which the '" + g + "' generator's dimensions already fix",
+          "remove them (extents are for a structure read from a file)");
     std::vector<const NeededPatch*> same;
     for (const NeededPatch& n : needed)
       if (n.type == p.type) same.push_back(&n);
@@ -175,9 +180,11 @@ void check_patches(const CaseSpec& c, const std::vector<NeededPatch>& needed) {
                          fix);
 }
 
-// A structure read from a mesh file: the domain from [[patches]] alone. Only a sphere entry
-// carries all it needs (centre and radius: the wetted cap below z = 0); the others would need
-// extents that the case format does not have.
+// A structure read from a mesh file: the domain from [[patches]] alone, with the extents the
+// entries carry. One kind of body per case: plane entries (the unfolded box: length, beam, draft;
+// centred on the z axis), cylinder + polar entries (the cylinder along x: length, radius, draft
+// with the axis at z = radius - draft), one sphere entry (centre and radius: the wetted cap below
+// z = 0), or wigley entries (length, beam, draft).
 ParametricDomain domain_from_patches(const CaseSpec& c) {
   const std::string what = "the structure's mesh file " + c.structure.file.string();
   if (c.patches.empty())
@@ -185,40 +192,97 @@ ParametricDomain domain_from_patches(const CaseSpec& c) {
                      "has no [[patches]], and " + what +
                          " comes with no parametric description of its wetted surface",
                      "add [[patches]] describing the wetted surface (docs/CASE_FORMAT.md)");
+  const PatchSpec& first = c.patches.front();
+  const std::string kind = first.type == "polar" ? std::string("cylinder") : first.type;
+  const std::string fix_kinds =
+      "describe the body by plane entries (a box), cylinder + polar entries, one sphere entry or "
+      "wigley entries";
+  // The extents: every entry of the kind that gives one must agree.
+  double length = 0, beam = 0, draft = 0, radius = 0;
+  Eigen::Vector3d origin = first.origin, axis = first.axis;
+  const auto agree = [&](double& have, double v, const std::string& key, const std::string& where) {
+    if (v == 0) return;
+    if (have != 0 && std::abs(have - v) > 1e-9 * std::max(have, v))
+      throw InputError(where,
+                       "gives " + key + " = " + fmt("%.10g", v) + " m, another entry " +
+                           fmt("%.10g", have) + " m",
+                       "one body: give the same " + key + " in every entry (or only in one)");
+    have = v;
+  };
   for (std::size_t i = 0; i < c.patches.size(); ++i) {
     const PatchSpec& p = c.patches[i];
     const std::string where = c.file.string() + ", [[patches]] entry " + std::to_string(i + 1);
-    std::string missing;
-    if (p.type == "plane")
-      missing =
-          "the box's length, beam and draft (a plane patch is a box face unfolded about the "
-          "bottom, and [[patches]] gives no face bounds)";
-    else if (p.type == "cylinder")
-      missing = "the cylinder's length (x range) and the angular range of its wetted arc";
-    else if (p.type == "polar")
-      missing = "the end's axial position (x of the end plane) and its angular and radial ranges";
-    else if (p.type == "wigley")
-      missing = "the hull's length, beam and draft";
-    if (!missing.empty())
+    const std::string k = p.type == "polar" ? std::string("cylinder") : p.type;
+    if (k != kind)
       throw InputError(where,
-                       "a '" + p.type + "' patch of " + what + " needs " + missing +
-                           ", which [[patches]] (type, groups, origin, axis, radius) cannot give",
-                       "use the structure generator of this geometry ([structure] generator = "
-                       "\"barge\", \"box\", \"cylinder\", \"halfcylinder\" or \"hemisphere\"), or "
-                       "describe the body by a sphere patch");
+                       "is a '" + p.type + "' patch, entry 1 a '" + first.type +
+                           "' patch: a structure from a file is one kind of body",
+                       fix_kinds);
+    agree(length, p.length, "length", where);
+    agree(beam, p.beam, "beam", where);
+    agree(draft, p.draft, "draft", where);
+    if (p.type == "cylinder" || p.type == "polar" || p.type == "sphere") {
+      agree(radius, p.radius, "radius", where);
+      if (p.type == "cylinder") {
+        origin = p.origin;
+        axis = p.axis;
+      }
+    }
+  }
+  const std::string where = c.file.string() + ", [[patches]]";
+  const auto need = [&](double v, const std::string& key, const std::string& body) {
+    if (!(v > 0))
+      throw InputError(where, "a " + body + " of " + what + " needs its " + key,
+                       "give " + key + " (m) in a [[patches]] entry (docs/CASE_FORMAT.md)");
+  };
+  const auto centred = [&](const Eigen::Vector3d& o, const std::string& body) {
+    if (o.norm() > 1e-9 * std::max(1.0, length))
+      throw InputError(where, "the " + body + " must be centred on the origin; origin is " + vec(o),
+                       "move the mesh so that the body is centred on the z axis with the "
+                       "waterline at z = 0, and leave origin out");
+  };
+  if (kind == "plane") {
+    need(length, "length", "box");
+    need(beam, "beam", "box");
+    need(draft, "draft", "box");
+    centred(first.origin, "box");
+    return box_domain(length, beam, draft);
+  }
+  if (kind == "wigley") {
+    need(length, "length", "Wigley hull");
+    need(beam, "beam", "Wigley hull");
+    need(draft, "draft", "Wigley hull");
+    centred(first.origin, "Wigley hull");
+    return wigley_domain(length, beam, draft);
+  }
+  if (kind == "cylinder") {
+    need(length, "length", "cylinder");
+    if (draft == 0) draft = radius;
+    if (std::abs(std::abs(axis.x()) - 1) > 1e-9)
+      throw InputError(where, "a cylinder patch's axis " + vec(axis) + " is not along x",
+                       "give axis = [1, 0, 0] (turn the mesh with [structure] up, or mesh the "
+                       "body along x)");
+    const Eigen::Vector3d axis_point(0, 0, radius - draft);
+    if (std::hypot(origin.y(), origin.z() - axis_point.z()) > 1e-6 * radius)
+      throw InputError(
+          where,
+          "a cylinder patch's origin " + vec(origin) +
+              " is not on the axis y = 0, z = radius - draft = " + fmt("%.10g", axis_point.z()),
+          "give origin = " + vec(axis_point));
+    return cylinder_segment_domain(length, radius, draft);
   }
   if (c.patches.size() != 1)
-    throw InputError(c.file.string() + ", [[patches]]",
+    throw InputError(where,
                      "has " + std::to_string(c.patches.size()) +
                          " sphere entries; one sphere patch describes the whole wetted cap",
                      "give one [[patches]] entry of type \"sphere\" listing every wetted group");
   const PatchSpec& p = c.patches.front();
-  const std::string where = c.file.string() + ", [[patches]] entry 1";
   if (std::abs(std::abs(p.axis.z()) - 1) > 1e-9)
-    throw InputError(where, "a sphere patch's axis " + vec(p.axis) + " is not vertical",
+    throw InputError(where + " entry 1",
+                     "a sphere patch's axis " + vec(p.axis) + " is not vertical",
                      "give axis = [0, 0, 1] (the pole at the bottom) or leave it out");
   if (!(std::abs(p.origin.z()) < p.radius))
-    throw InputError(where,
+    throw InputError(where + " entry 1",
                      "the sphere of centre " + vec(p.origin) + " and radius " +
                          fmt("%.10g", p.radius) + " m does not cross the waterline z = 0",
                      "give the sphere's centre and radius");

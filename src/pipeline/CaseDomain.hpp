@@ -19,9 +19,12 @@ namespace flexwave {
 //   hemisphere     hemisphere_domain ("sphere" groups hemisphere, origin (0, 0, 0), radius R)
 // The case's [[patches]] must agree with that list (types, each wetted group once under its type,
 // origin on the axis, axis of either sign, radius to 1e-6 R); none = the generator's default.
-// A structure read from a mesh file is described by its [[patches]] alone: one "sphere" entry
-// (vertical axis, centre within R of the waterline) gives the wetted cap below z = 0; the other
-// types need extents that a [[patches]] entry does not carry. Every failure is an InputError
+// A structure read from a mesh or model file is described by its [[patches]] alone, with their
+// extents: plane entries with length, beam, draft (box_domain, centred on the z axis); cylinder
+// (+ polar) entries with length, radius, draft (cylinder_segment_domain, axis along x at
+// z = radius - draft; draft = radius is the half-cylinder); one sphere entry (vertical axis,
+// centre within R of the waterline: the wetted cap below z = 0); wigley entries with length,
+// beam, draft. Extents on a generator's patches are errors. Every failure is an InputError
 // naming the case file, the entry and the fix.
 ParametricDomain build_parametric_domain(const CaseSpec& c);
 

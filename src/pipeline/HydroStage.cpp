@@ -88,9 +88,7 @@ MassSource mass_properties_of(const CaseSpec& c, const DisplacedVolume& v, Log& 
   }
   // A flexible case: the six rigid modes only, with the shell model's mass.
   Stopwatch w;
-  SurfaceMesh smesh = build_structural_mesh(c);
-  std::vector<ShellSection> sections = build_sections(c, smesh);
-  const ShellModel model = assemble_shell_model(std::move(smesh), std::move(sections));
+  const ShellModel model = build_shell_model(c);
   const MassProperties p = mass_properties(model);
   m.inertia.mass = p.mass;
   m.inertia.centre_of_gravity = p.centre_of_gravity;

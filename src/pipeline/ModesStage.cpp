@@ -20,6 +20,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+}  // namespace
+
 using detail::fmt;
 
 EquilibriumCheck check_equilibrium(const MassProperties& m, const DisplacedVolume& v, double rho,
@@ -64,6 +66,8 @@ MassProperties rigid_mass_properties(const CaseSpec& c, const DisplacedVolume& v
       p.inertia_cog + p.mass * (g.squaredNorm() * Eigen::Matrix3d::Identity() - g * g.transpose());
   return p;
 }
+
+namespace {
 
 nlohmann::json mat3(const Eigen::Matrix3d& m) {
   nlohmann::json a = nlohmann::json::array();
@@ -119,8 +123,7 @@ ModesOutcome run_modes_stage(const CaseSpec& c, const std::filesystem::path& out
     out.modes.kind = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
     out.modes.normalisation.assign(6, "rigid");
   } else {
-    std::vector<ShellSection> sections = build_sections(c, smesh);
-    out.model = assemble_shell_model(std::move(smesh), std::move(sections));
+    out.model = build_shell_model(c);
     log.info(stage, "assembled " + std::to_string(out.model.dof_count()) + " dofs (" +
                         std::to_string(out.model.fe_nodes.rows()) +
                         " nodes with the quad centres) in " + fmt("%.2f", watch.seconds()) + " s");

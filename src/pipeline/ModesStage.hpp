@@ -36,6 +36,15 @@ struct ModesStageOptions {
   bool write_mode_shapes = true;  // mode_shapes.csv and modes.vtu
 };
 
+// Weight against buoyancy, G over B, positive GM (docs/CASES.md): |m - rho V| <= 0.1 % rho V,
+// horizontal G - B offset <= 1e-3 length_scale.
+EquilibriumCheck check_equilibrium(const MassProperties& m, const DisplacedVolume& v, double rho,
+                                   double length_scale);
+// The diagonal of the mesh's bounding box, m.
+double mesh_length_scale(const SurfaceMesh& m);
+// A rigid case's mass properties from [rigid_body] (mass absent = rho V).
+MassProperties rigid_mass_properties(const CaseSpec& c, const DisplacedVolume& v);
+
 ModesOutcome run_modes_stage(const CaseSpec& c, const std::filesystem::path& out_dir, Log& log,
                              const ModesStageOptions& opt = {});
 

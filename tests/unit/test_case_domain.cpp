@@ -225,21 +225,89 @@ TEST(CaseDomain, MeshFileStructureFromPatchesAlone) {
   EXPECT_THAT(domain_error(c), HasSubstr("is not vertical"));
   c.patches = {sphere, sphere};
   EXPECT_THAT(domain_error(c), HasSubstr("has 2 sphere entries"));
-  // What a plane, cylinder, polar or Wigley patch lacks, named.
+  // One kind of body per case: a plane entry beside a sphere entry is an error.
+  c.patches = {sphere, {"plane", {"hull"}, {}, Eigen::Vector3d::UnitZ(), 0}};
+  EXPECT_THAT(domain_error(c), HasSubstr("ship/case.toml, [[patches]] entry 2"));
+  EXPECT_THAT(domain_error(c), HasSubstr("is a 'plane' patch, entry 1 a 'sphere' patch"));
+  // Plane, cylinder and Wigley patches without their extents: named.
   const std::vector<std::pair<std::string, std::string>> missing{
-      {"plane", "the box's length, beam and draft"},
-      {"cylinder", "the cylinder's length (x range)"},
-      {"polar", "the end's axial position"},
-      {"wigley", "the hull's length, beam and draft"}};
+      {"plane", "a box of the structure's mesh file /data/ship.inp needs its length"},
+      {"cylinder", "a cylinder of the structure's mesh file /data/ship.inp needs its length"},
+      {"wigley", "a Wigley hull of the structure's mesh file /data/ship.inp needs its length"}};
   for (const auto& [type, what] : missing) {
-    c.patches = {sphere, {type, {"hull"}, {}, Eigen::Vector3d::UnitX(), 3}};
+    c.patches = {{type, {"hull"}, {}, Eigen::Vector3d::UnitX(), 3}};
     const std::string m = domain_error(c);
-    EXPECT_THAT(m, HasSubstr("ship/case.toml, [[patches]] entry 2")) << type;
-    EXPECT_THAT(m, HasSubstr("a '" + type +
-                             "' patch of the structure's mesh file /data/ship.inp needs " + what))
-        << type;
-    EXPECT_THAT(m, HasSubstr("use the structure generator of this geometry")) << type;
+    EXPECT_THAT(m, HasSubstr("ship/case.toml, [[patches]]")) << type;
+    EXPECT_THAT(m, HasSubstr(what)) << type;
+    EXPECT_THAT(m, HasSubstr("give length (m) in a [[patches]] entry")) << type;
   }
+}
+
+// A structure from a file described by [[patches]] with extents: the box, the cylinder segment
+// and the half-cylinder, the same domains as the generators'; bad extents named.
+TEST(CaseDomain, MeshFileStructureWithExtents) {
+  CaseSpec c;
+  c.file = "ship/case.toml";
+  c.structure.file = "/data/ship.inp";
+  PatchSpec plane{"plane", {"bottom", "side"}, {}, Eigen::Vector3d::UnitZ(), 0};
+  plane.length = 90;
+  plane.beam = 60;
+  plane.draft = 40;
+  c.patches = {plane};
+  const ParametricDomain box = build_parametric_domain(c);
+  const ParametricDomain ref = box_domain(90, 60, 40);
+  ASSERT_EQ(box.patch_count(), ref.patch_count());
+  EXPECT_DOUBLE_EQ(box.size(), ref.size());
+  Eigen::MatrixX3d x(3, 3);
+  x << 0, 0, -40, 45, 10, -20, -10, -30, -5;
+  const ParametricPoints pb = box.locate(x, 1e-6, "point"), pr = ref.locate(x, 1e-6, "point");
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(pb.patch[static_cast<std::size_t>(i)], pr.patch[static_cast<std::size_t>(i)]);
+    EXPECT_LT((pb.uv[static_cast<std::size_t>(i)] - pr.uv[static_cast<std::size_t>(i)]).norm(),
+              1e-12);
+  }
+  // Two plane entries may split the groups; their extents must agree.
+  PatchSpec second = plane;
+  second.groups = {"end"};
+  second.length = second.beam = second.draft = 0;
+  c.patches = {plane, second};
+  EXPECT_EQ(build_parametric_domain(c).patch_count(), 5);
+  second.beam = 61;
+  c.patches = {plane, second};
+  EXPECT_THAT(domain_error(c), HasSubstr("gives beam = 61 m, another entry 60 m"));
+  // Off the z axis.
+  plane.origin = {1, 0, 0};
+  c.patches = {plane};
+  EXPECT_THAT(domain_error(c), HasSubstr("must be centred on the origin"));
+  // The seed's flexible cylinder: axis at z = R - draft.
+  PatchSpec cyl{"cylinder", {"shell"}, {0, 0, kR - kDraft}, Eigen::Vector3d::UnitX(), kR};
+  cyl.length = kLength;
+  cyl.draft = kDraft;
+  PatchSpec end{"polar", {"end"}, {0, 0, kR - kDraft}, Eigen::Vector3d::UnitX(), kR};
+  c.patches = {cyl, end};
+  const ParametricDomain seg = build_parametric_domain(c);
+  EXPECT_EQ(seg.patch_count(), cylinder_segment_domain(kLength, kR, kDraft).patch_count());
+  EXPECT_DOUBLE_EQ(seg.size(), cylinder_segment_domain(kLength, kR, kDraft).size());
+  // The half-cylinder: draft = radius by default.
+  PatchSpec half{"cylinder", {"body"}, {}, Eigen::Vector3d::UnitX(), 10};
+  half.length = 90;
+  c.patches = {half};
+  EXPECT_DOUBLE_EQ(build_parametric_domain(c).size(), cylinder_segment_domain(90, 10, 10).size());
+  // Axis point off the axis, axis not along x.
+  cyl.origin = {0, 0, 0};
+  c.patches = {cyl, end};
+  EXPECT_THAT(domain_error(c), HasSubstr("is not on the axis y = 0, z = radius - draft"));
+  cyl.origin = {0, 0, kR - kDraft};
+  cyl.axis = Eigen::Vector3d::UnitY();
+  c.patches = {cyl};
+  EXPECT_THAT(domain_error(c), HasSubstr("is not along x"));
+}
+
+// Extents on a generator's patches are errors: the generator fixes them.
+TEST(CaseDomain, ExtentsOnGeneratorPatchesAreErrors) {
+  CaseSpec c = read_case_dir("box");
+  c.patches[0].length = 90;
+  EXPECT_THAT(domain_error(c), HasSubstr("gives length, beam or draft"));
 }
 
 }  // namespace
