@@ -174,3 +174,9 @@ add_test(NAME e2e.hydro_box_imported
           --out ${CMAKE_BINARY_DIR}/test-out/hydro-box-imported)
 set_tests_properties(e2e.hydro_box_imported PROPERTIES LABELS "e2e;hydro" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "equilibrium PASSED")
+# The imported box through the transfer: the [[patches]] extents give the generator's box domain.
+add_test(NAME e2e.transfer_box_imported
+  COMMAND flexwave transfer ${CMAKE_SOURCE_DIR}/cases/box_imported --quiet
+          --out ${CMAKE_BINARY_DIR}/test-out/transfer-box-imported)
+set_tests_properties(e2e.transfer_box_imported PROPERTIES LABELS "e2e" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "LF-S  structural vs fluid generalized forces")

@@ -141,9 +141,9 @@ TEST(CheckStructuralMesh, TwoUnconnectedParts) {
               HasSubstr("the shell falls into 2 unconnected parts (elements per part: 48, 48)"));
 }
 
-TEST(CheckCase, EveryCaseDirectoryPasses) {
-  for (const std::string name :
-       {"box", "box_imported", "halfcylinder", "hemisphere", "barge", "cylinder"}) {
+// The rigid cases (the flexible barge and cylinder assemble large shell models: e2e.check_*).
+TEST(CheckCase, RigidCaseDirectoriesPass) {
+  for (const std::string name : {"box", "box_imported", "halfcylinder", "hemisphere"}) {
     const CaseSpec c = read_case(test::source_dir() / "cases" / name);
     const CheckReport r = check_case(c);
     EXPECT_TRUE(r.passed()) << name << "\n" << r.text();
