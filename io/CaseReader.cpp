@@ -297,6 +297,94 @@ MeshSource read_mesh_source(TableReader& r, const std::filesystem::path& base_di
   return m;
 }
 
+
+// [render] (issue 7): the default images of `flexwave run`. Self-contained: reads the table into
+// c.render after [waves], so that image periods and headings can be checked against the case's.
+const std::vector<std::string> kCameraPresets{"iso_below", "iso_above", "side", "bottom", "top"};
+
+CameraSpec read_camera(TableReader& r, const std::string& key, const std::filesystem::path& file,
+                       const std::string& section) {
+  CameraSpec cam;
+  const toml::node* n = r.node(key);
+  if (n->is_string()) {
+    cam.preset = r.string(key, std::nullopt, kCameraPresets);
+    return cam;
+  }
+  const toml::table* t = n->as_table();
+  if (!t)
+    throw InputError(r.where(n), r.key_name(key) + " must be a preset name or a table",
+                     "give one of " + TableReader::join(kCameraPresets) +
+                         ", or { eye = [x, y, z], target = [x, y, z], up = [x, y, z] } (m)");
+  TableReader c(*t, section + "." + key, file);
+  cam.preset.clear();
+  cam.eye = c.vec3("eye", std::nullopt);
+  cam.target = c.vec3("target", Eigen::Vector3d::Zero());
+  cam.up = c.vec3("up", Eigen::Vector3d::UnitZ());
+  c.finish();
+  const Eigen::Vector3d d = cam.target - cam.eye;
+  if (!(d.norm() > 0))
+    throw InputError(r.where(n), r.key_name(key) + ": eye and target coincide",
+                     "put the eye away from the target");
+  const Eigen::Vector3d across = cam.up - (cam.up.dot(d) / d.squaredNorm()) * d;
+  if (!(across.norm() > 1e-9 * cam.up.norm()))
+    throw InputError(r.where(n), r.key_name(key) + ": up is zero or along the view direction",
+                     "give an up vector across the line from eye to target");
+  return cam;
+}
+
+void read_render(TableReader& top, CaseSpec& c, const std::filesystem::path& file) {
+  const toml::table* t = top.table("render", false);
+  if (!t) return;
+  TableReader r(*t, "render", file);
+  RenderSpec& s = c.render;
+  s.given = true;
+  s.width = r.integer("width", s.width, 64, 8192);
+  s.height = r.integer("height", s.height, 64, 8192);
+  s.pressure_fields = r.string("pressure_fields", s.pressure_fields, {"images", "all", "none"});
+  if (r.has("camera")) s.camera = read_camera(r, "camera", file, "render");
+  const int n_modes = (c.rigid ? 6 : 6 + c.flexible_modes);
+  const auto num = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  const auto near = [](const std::vector<double>& v, double x) {
+    for (double y : v)
+      if (std::abs(y - x) <= 1e-9 * std::max(1.0, std::abs(x))) return true;
+    return false;
+  };
+  if (const toml::array* images = r.array_of_tables("images")) {
+    for (const toml::node& n : *images) {
+      TableReader e(*n.as_table(), "render.images", file);
+      ImageSpec im;
+      im.field = e.string("field", im.field,
+                          {"total", "incident", "diffraction", "radiation", "mode"});
+      im.meshes = e.string("meshes", im.meshes, {"both", "fluid", "structure"});
+      if (e.has("camera")) im.camera = read_camera(e, "camera", file, "render.images");
+      if (im.field == "mode") {
+        im.mode = e.integer("mode", std::nullopt, 1, n_modes);
+      } else {
+        im.part = e.string("part", im.part, {"real", "imag", "abs"});
+        im.period = e.number("period", std::nullopt, kPositive, "s");
+        im.heading_deg = e.number("heading", std::nullopt, Range{-360.0, 360.0, false, false}, "deg");
+        if (!near(c.periods, im.period))
+          throw InputError(e.where(e.node("period")),
+                           "[render.images] period " + num(im.period) +
+                               " s is not one of the case's [waves] periods",
+                           "use a period of [waves] periods, or add it there");
+        if (!near(c.headings_deg, im.heading_deg))
+          throw InputError(e.where(e.node("heading")),
+                           "[render.images] heading " + num(im.heading_deg) +
+                               " deg is not one of the case's [waves] headings",
+                           "use a heading of [waves] headings, or add it there");
+      }
+      e.finish();
+      s.images.push_back(im);
+    }
+  }
+  r.finish();
+}
+
 }  // namespace
 
 std::string describe_generators() {
@@ -552,6 +640,7 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
     h.accept_imbalance = r.boolean("accept_imbalance", false);
     r.finish();
   }
+  read_render(top, c, file);
   top.finish();
   return c;
 }

@@ -65,4 +65,19 @@ void write_vtu(const std::filesystem::path& path, const SurfaceMesh& mesh,
   });
 }
 
+void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries) {
+  for (const auto& e : entries)
+    if (e.file.is_absolute() || e.file.empty())
+      throw std::logic_error("pvd entry must be a relative path: " + e.file.string());
+  write_atomically(path, [&](std::ostream& os) {
+    os.precision(10);
+    os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+          "byte_order=\"LittleEndian\">\n  <Collection>\n";
+    for (const auto& e : entries)
+      os << "    <DataSet timestep=\"" << e.time << "\" group=\"\" part=\"0\" file=\""
+         << e.file.generic_string() << "\"/>\n";
+    os << "  </Collection>\n</VTKFile>\n";
+  });
+}
+
 }  // namespace flexwave

@@ -115,6 +115,13 @@ add_test(NAME e2e.render_hemisphere
           --period 10 --heading 0 --quiet --out ${CMAKE_BINARY_DIR}/test-out/render-hemisphere)
 set_tests_properties(e2e.render_hemisphere PROPERTIES LABELS "e2e;render" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "images/pressure_total_real_T10_h0.png \\(range -[0-9.]+ \\.\\. [0-9.]+ kPa per m\\)")
+# ... on both meshes: the fluid panels beside the wetted structural mesh (the response stage at the
+# one period, all modes).
+add_test(NAME e2e.render_hemisphere_both
+  COMMAND flexwave render ${CMAKE_SOURCE_DIR}/cases/hemisphere --field total --part imag
+          --period 10 --heading 0 --mesh both --quiet --out ${CMAKE_BINARY_DIR}/test-out/render-hemisphere)
+set_tests_properties(e2e.render_hemisphere_both PROPERTIES LABELS "e2e;render" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "images/pressure_total_imag_T10_h0.png \\(range -[0-9.]+ \\.\\. [0-9.]+ kPa per m\\)")
 add_test(NAME e2e.render_bad_field
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:flexwave>
           "-DARGS=render|${CMAKE_SOURCE_DIR}/cases/hemisphere|--field|velocity" -DCODE=2
@@ -135,6 +142,20 @@ add_test(NAME e2e.run_box_outputs
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-run/response
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_response.cmake)
 set_tests_properties(e2e.run_box_outputs PROPERTIES LABELS "e2e" DEPENDS e2e.run_box)
+# ... and the case's [render] image: the total pressure on the fluid mesh beside the structural
+# mesh, listed at the end of the run, with the ParaView files of the total pressure.
+set_tests_properties(e2e.run_box PROPERTIES
+  PASS_REGULAR_EXPRESSION "image .*images/pressure_total_real_T10_h30.png")
+add_test(NAME e2e.run_box_images
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-run/images
+          -DFILES=pressure_total_real_T10_h30.png -DWIDTH=900 -DHEIGHT=500
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_images.cmake)
+add_test(NAME e2e.run_box_fields
+  COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/test-out/box-run/response/pressure_structure_h30.pvd)
+set_tests_properties(e2e.run_box_fields PROPERTIES
+  PASS_REGULAR_EXPRESSION "file=\"fields/pressure_structure_h30_T10.vtu\"")
+set_tests_properties(e2e.run_box_images e2e.run_box_fields PROPERTIES LABELS "e2e;render"
+  DEPENDS e2e.run_box)
 # `flexwave transfer` on the box: every pressure method, the generalized forces on both meshes.
 add_test(NAME e2e.transfer_box
   COMMAND flexwave transfer ${CMAKE_SOURCE_DIR}/cases/box --quiet --out ${CMAKE_BINARY_DIR}/test-out/box-transfer)

@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
   add_case_args(transfer, transfer_args);
   CLI::App* render = app.add_subcommand(
       "render",
-      "pressure-contour image of one period and heading on the fluid mesh (rigid-body motions), "
-      "into out/<case>/images/");
+      "pressure-contour image of one period and heading on the fluid mesh, the structural mesh or "
+      "both side by side, into out/<case>/images/");
   add_case_args(render, render_args);
   flexwave::RenderRequest rr;
   render->add_option("--field", rr.field, "total, incident, diffraction or radiation")
@@ -84,10 +84,13 @@ int main(int argc, char** argv) {
   render->add_option("--part", rr.part, "real, imag or abs")->capture_default_str();
   render->add_option("--period", rr.period, "wave period, s (default: the case's first)");
   render->add_option("--heading", rr.heading_deg, "wave heading, deg")->capture_default_str();
-  render->add_option("--camera", rr.camera, "iso_below, iso_above, side, bottom or top")
+  render->add_option("--mesh", rr.mesh, "fluid, structure or both (side by side)")
       ->capture_default_str();
-  render->add_option("--width", rr.width, "image width, pixels")->capture_default_str();
-  render->add_option("--height", rr.height, "image height, pixels")->capture_default_str();
+  render->add_option("--camera", rr.camera,
+                     "iso_below, iso_above, side, bottom or top (default: the case's [render] "
+                     "camera)");
+  render->add_option("--width", rr.width, "image width, pixels (default: the case's)");
+  render->add_option("--height", rr.height, "image height, pixels (default: the case's)");
   CLI::App* check =
       app.add_subcommand("check", "read and check a case file, print what it sets, run nothing");
   add_case_args(check, check_args);

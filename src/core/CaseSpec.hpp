@@ -80,6 +80,35 @@ struct ResponseSpec {
   std::vector<double> structural_damping;
 };
 
+// [render]: the default images of `flexwave run` (docs/CASE_FORMAT.md, issue 7).
+struct CameraSpec {
+  std::string preset = "iso_below";  // iso_below, iso_above, side, bottom, top; "" = explicit
+  // Explicit view (preset empty): orthographic along target - eye, `up` projected on the image
+  // plane; the meshes are fitted to their panels, so only the direction matters.
+  Eigen::Vector3d eye = Eigen::Vector3d::Zero(), target = Eigen::Vector3d::Zero();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+};
+
+struct ImageSpec {
+  std::string field = "total";  // total, incident, diffraction, radiation, mode
+  std::string part = "real";    // real, imag, abs (pressure fields)
+  double period = 0;            // s, one of the case's periods (pressure fields)
+  double heading_deg = 0;       // deg, one of the case's headings (pressure fields)
+  int mode = 0;                 // 1-based mode number (field = "mode")
+  std::string meshes = "both";  // both, fluid, structure
+  std::optional<CameraSpec> camera;  // absent = RenderSpec::camera
+};
+
+struct RenderSpec {
+  bool given = false;  // a [render] table was read (else the pipeline's built-in default set)
+  std::vector<ImageSpec> images;
+  CameraSpec camera;  // default camera of the case's images and of `flexwave render`
+  int width = 900, height = 500;  // pixels
+  // Total-pressure VTU/PVD fields of `flexwave run`: "images" (the periods and headings of the
+  // images), "all" (every period and heading), "none".
+  std::string pressure_fields = "images";
+};
+
 struct CaseSpec {
   std::filesystem::path file;  // the case.toml that was read
   std::string name;
@@ -106,6 +135,7 @@ struct CaseSpec {
   SmoothingSpec smoothing;
   HydrostaticsSpec hydrostatics;
   ResponseSpec response;
+  RenderSpec render;
 };
 
 }  // namespace flexwave

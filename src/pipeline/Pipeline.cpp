@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "hydrostatics/ClassicalRestoring.hpp"
@@ -37,6 +38,49 @@ std::string case_text(const std::filesystem::path& path) {
   return ss.str();
 }
 
+ResponseOutcome solve_response(const CaseSpec& c, const ModesOutcome& m,
+                               const std::filesystem::path& dir, Log& log,
+                               const ResponseStageOptions& opt, nlohmann::json* hydrostatics) {
+  // The hydrostatic stiffness (flexible: stage 5; rigid: the classical matrix), then the
+  // response on both paths.
+  ResponseInput in;
+  in.mass = m.modes.modal_mass;
+  in.stiffness = m.modes.modal_stiffness;
+  if (c.rigid) {
+    ClassicalRestoringInput ri;
+    ri.displaced = m.displaced;
+    ri.mass = m.mass.mass;
+    ri.centre_of_gravity = m.mass.centre_of_gravity;
+    ri.water_density = c.water_density;
+    ri.gravity = c.gravity;
+    in.restoring = classical_restoring(ri);
+  } else {
+    const HydrostaticsOutcome h = run_hydrostatics_stage(c, m, dir, log);
+    in.restoring = h.stiffness;
+    if (c.hydrostatics.formulation == "complete" || c.hydrostatics.formulation == "riggs")
+      in.restoring_pressure_only = h.pressure_part;
+    if (hydrostatics) *hydrostatics = h.summary;
+  }
+  // Modal structural damping of the flexible modes ([response] structural_damping).
+  const Eigen::Index n = in.mass.rows();
+  Eigen::VectorXd zeta = Eigen::VectorXd::Zero(n);
+  const std::vector<double>& z = c.response.structural_damping;
+  for (Eigen::Index j = m.modes.rigid_modes; j < n && !z.empty(); ++j)
+    zeta(j) = z.size() == 1 ? z[0] : z[static_cast<std::size_t>(j - m.modes.rigid_modes)];
+  in.structural_damping = modal_structural_damping(in.mass, m.modes.omega, zeta);
+  return run_response_stage(c, m, in, dir, log, opt);
+}
+
+ResponseStageOptions response_options_for_images(const CaseSpec& c) {
+  ResponseStageOptions o;
+  for (const ImageSpec& im : c.render.images)
+    if (im.field != "mode") o.keep.emplace_back(im.period, im.heading_deg);
+  o.fields = c.render.pressure_fields == "all"    ? ResponseStageOptions::Fields::all
+             : c.render.pressure_fields == "none" ? ResponseStageOptions::Fields::none
+                                                  : ResponseStageOptions::Fields::kept;
+  return o;
+}
+
 namespace {
 
 int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt,
@@ -49,42 +93,20 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
   const bool run = std::string(command) == "run";
   nlohmann::json hydrostatics, response;
   std::vector<std::filesystem::path> plots;
+  std::vector<std::filesystem::path> field_files;
+  std::optional<ResponseOutcome> r;
   if (run && !c.periods.empty()) {
-    // The hydrostatic stiffness (flexible: stage 5; rigid: the classical matrix), then the
-    // response on both paths.
-    ResponseInput in;
-    in.mass = m.modes.modal_mass;
-    in.stiffness = m.modes.modal_stiffness;
-    if (c.rigid) {
-      ClassicalRestoringInput ri;
-      ri.displaced = m.displaced;
-      ri.mass = m.mass.mass;
-      ri.centre_of_gravity = m.mass.centre_of_gravity;
-      ri.water_density = c.water_density;
-      ri.gravity = c.gravity;
-      in.restoring = classical_restoring(ri);
-    } else {
-      const HydrostaticsOutcome h = run_hydrostatics_stage(c, m, dir, log);
-      in.restoring = h.stiffness;
-      if (c.hydrostatics.formulation == "complete" || c.hydrostatics.formulation == "riggs")
-        in.restoring_pressure_only = h.pressure_part;
-      hydrostatics = h.summary;
-    }
-    // Modal structural damping of the flexible modes ([response] structural_damping).
-    const Eigen::Index n = in.mass.rows();
-    Eigen::VectorXd zeta = Eigen::VectorXd::Zero(n);
-    const std::vector<double>& z = c.response.structural_damping;
-    for (Eigen::Index j = m.modes.rigid_modes; j < n && !z.empty(); ++j)
-      zeta(j) = z.size() == 1 ? z[0] : z[static_cast<std::size_t>(j - m.modes.rigid_modes)];
-    in.structural_damping = modal_structural_damping(in.mass, m.modes.omega, zeta);
-    const ResponseOutcome r = run_response_stage(c, m, in, dir, log);
-    response = r.summary;
+    r = solve_response(c, m, dir, log, response_options_for_images(c), &hydrostatics);
+    response = r->summary;
+    field_files = r->field_files;
     plots =
-        write_response_plots(c, r, r.summary["modes"].get<std::vector<std::string>>(), dir, log);
+        write_response_plots(c, *r, r->summary["modes"].get<std::vector<std::string>>(), dir, log);
   }
-  // `run` also draws the default images (so far: the dry mode shapes).
+  // `run` also draws the default images: the case's [render] set, else the dry mode shapes.
   std::vector<std::filesystem::path> images;
-  if (run) images = write_mode_images(c, m, dir, log);
+  if (run)
+    images = c.render.given ? write_case_images(c, m, r ? &*r : nullptr, dir, log)
+                            : write_mode_images(c, m, dir, log);
 
   nlohmann::json summary = read_json_or_empty(dir / "summary.json");
   summary["case"] = c.name;
@@ -116,9 +138,9 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
                 two_pi / m.modes.omega(j),
                 types[static_cast<std::size_t>(j)].get<std::string>().c_str());
   for (const auto& f : images) std::printf("   image %s\n", f.string().c_str());
-  if (!plots.empty())
-    std::printf("   %zu response plots in %s\n", plots.size() / 2,
-                (dir / "plots").string().c_str());
+  for (const auto& f : plots)
+    if (f.extension() == ".png") std::printf("   plot  %s (and .svg)\n", f.string().c_str());
+  for (const auto& f : field_files) std::printf("   field %s\n", f.string().c_str());
   if (!response.is_null()) {
     const auto& d = response["path_difference"];
     std::printf(

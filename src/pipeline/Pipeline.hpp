@@ -7,6 +7,8 @@
 
 #include "core/CaseSpec.hpp"
 #include "core/Log.hpp"
+#include "pipeline/ModesStage.hpp"
+#include "pipeline/ResponseStage.hpp"
 
 namespace flexwave {
 
@@ -27,5 +29,14 @@ std::string case_text(const std::filesystem::path& path);
 // summary.json and print a short summary. Return the process exit code (0 ok, 1 a check failed).
 int run_modes(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt);
 int run_all(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt);
+
+// The hydrostatic stiffness (flexible cases: the hydrostatics stage, whose summary goes to
+// *hydrostatics when given), the structural damping and the response stage, on modes m.
+ResponseOutcome solve_response(const CaseSpec& c, const ModesOutcome& m,
+                               const std::filesystem::path& dir, Log& log,
+                               const ResponseStageOptions& opt, nlohmann::json* hydrostatics);
+// The response options of `flexwave run`: the pressures the case's [render] images need, and the
+// VTU/PVD fields of [render] pressure_fields.
+ResponseStageOptions response_options_for_images(const CaseSpec& c);
 
 }  // namespace flexwave

@@ -8,6 +8,10 @@
 #include "core/Log.hpp"
 #include "pipeline/Format.hpp"
 #include "pipeline/HydroStage.hpp"
+#include "pipeline/ImagesStage.hpp"
+#include "pipeline/ModesStage.hpp"
+#include "pipeline/Pipeline.hpp"
+#include "pipeline/ResponseStage.hpp"
 #include "render/ContourRenderer.hpp"
 
 namespace flexwave {
@@ -15,13 +19,6 @@ namespace {
 
 using detail::fmt;
 
-CameraPreset camera_of(const std::string& name) {
-  if (name == "iso_below") return CameraPreset::iso_below;
-  if (name == "iso_above") return CameraPreset::iso_above;
-  if (name == "side") return CameraPreset::side;
-  if (name == "bottom") return CameraPreset::bottom;
-  return CameraPreset::top;
-}
 
 }  // namespace
 
@@ -37,8 +34,13 @@ void RenderRequest::validate() const {
   if (period < 0.0 || !std::isfinite(period))
     bad("--period", "value " + fmt("%g", period) + " is out of range", "give a period > 0 s");
   if (!std::isfinite(heading_deg)) bad("--heading", "is not finite", "give degrees");
-  if (camera != "iso_below" && camera != "iso_above" && camera != "side" && camera != "bottom" &&
-      camera != "top")
+  if (mesh != "fluid" && mesh != "structure" && mesh != "both")
+    bad("--mesh", "'" + mesh + "' is not a mesh", "use fluid, structure or both");
+  if (width < 0 || height < 0 || (width > 0 && width < 64) || (height > 0 && height < 64) ||
+      width > 8192 || height > 8192)
+    bad("--width/--height", "is out of range", "use 64 to 8192 pixels");
+  if (!camera.empty() && camera != "iso_below" && camera != "iso_above" && camera != "side" &&
+      camera != "bottom" && camera != "top")
     bad("--camera", "'" + camera + "' is not a camera preset",
         "use iso_below, iso_above, side, bottom or top");
 }
@@ -79,9 +81,52 @@ PressureField compute_pressure_field(const CaseSpec& case_in, const RenderReques
   return out;
 }
 
+namespace {
+
+// Structure or both meshes, or a flexible case: the response stage at the one period and heading.
+int render_from_response(const CaseSpec& case_in, const RenderRequest& r,
+                         const std::filesystem::path& dir, Log& log) {
+  if (case_in.periods.empty() && r.period <= 0.0)
+    throw InputError(case_in.file.string(), "the case has no wave periods and --period is absent",
+                     "give --period T (s)");
+  CaseSpec c = case_in;
+  const double period = r.period > 0.0 ? r.period : case_in.periods.front();
+  c.periods = {period};
+  c.headings_deg = {r.heading_deg};
+  ModesStageOptions mo;
+  mo.write_mode_shapes = false;
+  const ModesOutcome m = run_modes_stage(c, dir, log, mo);
+  ResponseStageOptions ro;
+  ro.keep = {{period, r.heading_deg}};
+  ro.fields = ResponseStageOptions::Fields::none;
+  ro.write_tables = false;
+  const ResponseOutcome out = solve_response(c, m, dir, log, ro, nullptr);
+  if (out.pressures.empty())
+    throw NumericalError("render: the response stage failed at T = " + fmt("%g", period) + " s");
+  PressureImageRequest q;
+  for (int k = 0; k < 4; ++k)
+    if (r.field == pressure_column_name(k)) q.column = k;
+  q.part = r.part;
+  q.meshes = r.mesh;
+  q.camera = r.camera.empty() ? c.render.camera : camera_preset(r.camera, "flexwave render --camera");
+  q.width = r.width > 0 ? r.width : c.render.width;
+  q.height = r.height > 0 ? r.height : c.render.height;
+  const PressureSnapshot& s = out.pressures.front();
+  const ContourImage img = pressure_image(c, m, out, s, q);
+  const std::filesystem::path path = dir / "images" / pressure_image_name(q, period, r.heading_deg);
+  img.image.write_png(path);
+  std::printf("   image %s (range %.4g .. %.4g kPa per m)\n", path.string().c_str(), img.range_min,
+              img.range_max);
+  return 0;
+}
+
+}  // namespace
+
 int run_render(const CaseSpec& c, const RenderRequest& r, const RunOptions& opt) {
+  r.validate();
   Log log(opt.quiet);
   const std::filesystem::path dir = output_directory(c, opt);
+  if (r.mesh != "fluid" || !c.rigid) return render_from_response(c, r, dir, log);
   const PressureField pf = compute_pressure_field(c, r, log);
   const double period = pf.period;
   const Eigen::VectorXcd p = pf.pressure / 1000.0;  // kPa per m
@@ -97,9 +142,10 @@ int run_render(const CaseSpec& c, const RenderRequest& r, const RunOptions& opt)
                                 : r.part == "imag" ? "imaginary part"
                                                    : "magnitude";
   ContourOptions o;
-  o.width = r.width;
-  o.height = r.height;
-  o.camera = Camera::preset(camera_of(r.camera));
+  o.width = r.width > 0 ? r.width : c.render.width;
+  o.height = r.height > 0 ? r.height : c.render.height;
+  o.camera = camera_of(r.camera.empty() ? c.render.camera
+                                        : camera_preset(r.camera, "flexwave render --camera"));
   o.edges = r.edges;
   o.field = (r.part == "real"   ? "Re "
              : r.part == "imag" ? "Im "
@@ -108,10 +154,7 @@ int run_render(const CaseSpec& c, const RenderRequest& r, const RunOptions& opt)
   o.units = "kPa per m";
   o.title = c.name + ": " + r.field + " pressure, " + part_name;
   o.caption = "T = " + fmt("%g", period) + " s, heading " + fmt("%g", r.heading_deg) +
-              " deg, e^{-i omega t}, unit wave amplitude" +
-              (c.flexible_modes > 0 && (r.field == "total" || r.field == "radiation")
-                   ? "; rigid-body motions only (flexible modes: issue 6)"
-                   : "");
+              " deg, e^{-i omega t}, unit wave amplitude";
   const ContourImage img = render_contours({panel}, o);
   char name[128];
   std::snprintf(name, sizeof name, "pressure_%s_%s_T%g_h%g.png", r.field.c_str(), r.part.c_str(),

@@ -7,9 +7,12 @@
 //   radiation    p_R = i omega rho sum_j phi_j (-i omega xi_j), xi the rigid-body RAOs
 //   total        p_I + p_S + p_R
 // (time dependence e^{-i omega t}, solver/fluid/PanelSolver.hpp). Parts: real, imag, abs.
-// For a flexible case the motions are the six rigid-body modes only (the flexible modes enter
-// with the response stage, issue 6), which the caption says; pressures on the structural mesh need
-// the transfer stage (issue 5) and are not drawn.
+// --mesh fluid|structure|both: the fluid panels, the wetted structural mesh (the transferred
+// fields, nodal values) or both side by side on one colour scale. A rigid case on the fluid mesh
+// alone takes the hydro stage (rigid-body motions); otherwise the modes, the hydrostatics and the
+// response stage run at the one period and heading (all modes, both paths; ImagesStage.hpp's
+// pressure_image; the response tables are not written). The camera is --camera, else the case's
+// [render] camera.
 #pragma once
 
 #include <filesystem>
@@ -30,8 +33,9 @@ struct RenderRequest {
   std::string part = "real";         // real, imag, abs
   double period = 0.0;               // s, > 0; 0 = the case's first period
   double heading_deg = 0.0;          // deg
-  std::string camera = "iso_below";  // iso_below, iso_above, side, bottom, top
-  int width = 1200, height = 700;
+  std::string camera;                // iso_below, iso_above, side, bottom, top; "" = the case's
+  std::string mesh = "fluid";        // fluid, structure, both
+  int width = 0, height = 0;  // pixels; 0 = the case's [render] size
   bool edges = true;
   void validate() const;  // throws InputError naming the option
 };

@@ -8,6 +8,7 @@
 #include "core/Error.hpp"
 #include "io/JsonWriter.hpp"
 #include "io/TableWriter.hpp"
+#include "io/VtuWriter.hpp"
 #include "pipeline/CaseModels.hpp"
 #include "pipeline/Format.hpp"
 #include "pipeline/FrequencyScheduler.hpp"
@@ -99,9 +100,14 @@ MotionResult solve_path(const ResponseInput& in, double w, const PathResult& p) 
 
 }  // namespace
 
+const char* pressure_column_name(int column) {
+  static constexpr const char* kNames[4] = {"total", "incident", "diffraction", "radiation"};
+  return column >= 0 && column < 4 ? kNames[column] : "?";
+}
+
 ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
                                    const ResponseInput& in, const std::filesystem::path& out_dir,
-                                   Log& log) {
+                                   Log& log, const ResponseStageOptions& opt) {
   const std::string stage = "response";
   if (c.periods.empty())
     throw InputError(c.file.string(), "the case has no wave periods",
@@ -143,6 +149,56 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   const Eigen::MatrixXcd rec_u = recovery.displacement.cast<cd>();
   const Eigen::MatrixXcd rec_s = recovery.stress.cast<cd>();
   const int npts = static_cast<int>(recovery.points.size());
+
+  // Pressure fields kept (images) and written (VTU/PVD), per period and heading.
+  const std::size_t n_periods = c.periods.size();
+  const auto same = [](double a, double b) {
+    return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a));
+  };
+  std::vector<std::vector<char>> keep(n_periods, std::vector<char>(nh, 0)), write_field = keep;
+  for (std::size_t k = 0; k < n_periods; ++k)
+    for (int h = 0; h < nh; ++h) {
+      for (const auto& [t, hd] : opt.keep)
+        if (same(t, c.periods[k]) && same(hd, c.headings_deg[static_cast<std::size_t>(h)]))
+          keep[k][h] = 1;
+      write_field[k][h] = opt.fields == ResponseStageOptions::Fields::all ||
+                    (opt.fields == ResponseStageOptions::Fields::kept && keep[k][h]);
+    }
+  std::vector<std::vector<PressureSnapshot>> snapshots(n_periods);
+  std::vector<std::vector<char>> written(n_periods, std::vector<char>(nh, 0));
+  const std::filesystem::path fields_dir = out_dir / "response" / "fields";
+  const auto field_file = [&](const char* mesh, int h, double period) {
+    return std::string("pressure_") + mesh + "_h" + fmt("%g", c.headings_deg[static_cast<std::size_t>(h)]) +
+           "_T" + fmt("%g", period) + ".vtu";
+  };
+  double seconds_fields = 0;
+  // The pressure at a structural node that its consistent load applies: with
+  // a_i = sum_e A_e n_e / (nodes of e) over the wetted elements at node i (n out of the structure),
+  // the load of a constant p is f_i = -p a_i, so p_i = -f_i . a_i / |a_i|^2 (exact for a constant
+  // field, at edges and corners too). Zero at nodes of no wetted element.
+  const SurfaceMesh& smesh = m.model.mesh;
+  const int n_struct = smesh.node_count();
+  Eigen::MatrixX3d lump_a = Eigen::MatrixX3d::Zero(n_struct, 3);
+  for (int e : setup.wetted_elements) {
+    const MeshElement& el = smesh.elements[static_cast<std::size_t>(e)];
+    const Eigen::RowVector3d an =
+        smesh.element_area(e) * smesh.element_normal(e).transpose() / el.node_count();
+    for (int a = 0; a < el.node_count(); ++a) lump_a.row(el.nodes[static_cast<std::size_t>(a)]) += an;
+  }
+  const auto lumped = [&](const Eigen::VectorXcd& f) {
+    Eigen::VectorXcd p = Eigen::VectorXcd::Zero(n_struct);
+    for (int i = 0; i < n_struct; ++i) {
+      const double a2 = lump_a.row(i).squaredNorm();
+      if (a2 > 0)
+        p(i) = -(f.segment<3>(3 * i).transpose() * lump_a.row(i).transpose().cast<cd>())(0) / a2;
+    }
+    return p;
+  };
+  out.fluid_mesh = setup.fluid;
+  out.fluid_node_modes = setup.node_modes;
+  out.wetted_elements = setup.wetted_elements;
+  if (setup.fluid.element_count() != np)
+    throw NumericalError("response: the panel solver's mesh does not match the transfer's");
 
   out.frequencies.resize(c.periods.size());
   double seconds_fluid = 0, seconds_transfer = 0, seconds_motion = 0;
@@ -189,6 +245,52 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
             }
         }
         seconds_motion += sw.seconds();
+
+        // Total pressure on both meshes for the kept and written headings.
+        sw = Stopwatch();
+        const std::size_t k = static_cast<std::size_t>(t.index);
+        std::vector<int> hs;
+        for (int h = 0; h < nh; ++h)
+          if (keep[k][h] || write_field[k][h]) hs.push_back(h);
+        if (!hs.empty()) {
+          const Eigen::MatrixXcd p_in = iwr * f.incident_potential;
+          const PressureTransferResult ti = setup.pressure->apply(p_in);
+          const cd minus_iw(0.0, -w);  // velocity = -i omega q
+          for (int h : hs) {
+            PressureSnapshot ps;
+            ps.period = t.period;
+            ps.heading_deg = c.headings_deg[static_cast<std::size_t>(h)];
+            ps.fluid.resize(np, 4);
+            ps.fluid.col(kPressureIncident) = p_in.col(h);
+            ps.fluid.col(kPressureDiffraction) = iwr * f.scattered_potential.col(h);
+            ps.fluid.col(kPressureRadiation) =
+                p.leftCols(nm) * (minus_iw * r.fluid.response.col(h));
+            const Eigen::MatrixXcd& f_s = tr.nodal_forces;
+            ps.structure.resize(n_struct, 4);
+            ps.structure.col(kPressureIncident) = lumped(ti.nodal_forces.col(h));
+            ps.structure.col(kPressureDiffraction) =
+                lumped(f_s.col(nm + h) - ti.nodal_forces.col(h));
+            ps.structure.col(kPressureRadiation) =
+                lumped(f_s.leftCols(nm) * (minus_iw * r.structure.response.col(h)));
+            for (Eigen::MatrixXcd* x : {&ps.fluid, &ps.structure})
+              x->col(kPressureTotal) = x->col(kPressureIncident) + x->col(kPressureDiffraction) +
+                                       x->col(kPressureRadiation);
+            if (write_field[k][h]) {
+              const auto parts = [](const Eigen::VectorXcd& v) {
+                return std::vector<VtuField>{{"p_re", v.real()},
+                                             {"p_im", v.imag()},
+                                             {"p_abs", v.cwiseAbs()}};
+              };
+              write_vtu(fields_dir / field_file("fluid", h, t.period), setup.fluid, {},
+                        parts(ps.fluid.col(kPressureTotal)));
+              write_vtu(fields_dir / field_file("structure", h, t.period), m.model.mesh,
+                        parts(ps.structure.col(kPressureTotal)), {});
+              written[k][h] = 1;
+            }
+            if (keep[k][h]) snapshots[k].push_back(std::move(ps));
+          }
+        }
+        seconds_fields += sw.seconds();
         r.solved = true;
         out.frequencies[static_cast<std::size_t>(t.index)] = std::move(r);
       },
@@ -245,10 +347,29 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
         }
     }
   }
+  for (auto& v : snapshots)
+    for (auto& ps : v) out.pressures.push_back(std::move(ps));
+  // One PVD per mesh and heading over the periods written, in the case's period order.
+  for (int h = 0; h < nh; ++h)
+    for (const char* mesh : {"fluid", "structure"}) {
+      std::vector<PvdEntry> entries;
+      for (std::size_t k = 0; k < n_periods; ++k)
+        if (written[k][h])
+          entries.push_back({c.periods[k], std::filesystem::path("fields") /
+                                               field_file(mesh, h, c.periods[k])});
+      if (entries.empty()) continue;
+      const std::filesystem::path pvd =
+          dir / (std::string("pressure_") + mesh + "_h" +
+                 fmt("%g", c.headings_deg[static_cast<std::size_t>(h)]) + ".pvd");
+      write_pvd(pvd, entries);
+      out.field_files.push_back(pvd);
+    }
+  if (opt.write_tables) {
   q.write(dir / "normal_coordinates.csv");
   coefficients.write(dir / "coefficients.csv");
   excitation.write(dir / "excitation.csv");
-  if (recover) {
+  }
+  if (recover && opt.write_tables) {
     displacements.write(dir / "displacements.csv");
     stresses.write(dir / "stresses.csv");
   }
@@ -334,7 +455,7 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
       }
     }
   }
-  wet_table.write(dir / "wet_frequencies.csv");
+  if (opt.write_tables) wet_table.write(dir / "wet_frequencies.csv");
   const double seconds_wet = watch.seconds();
   double work = 0, a_diff = 0, b_diff = 0;
   for (const auto& r : out.frequencies) {
@@ -414,10 +535,13 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
                    {"fluid", seconds_fluid},
                    {"pressure_transfer", seconds_transfer},
                    {"motions_and_recovery", seconds_motion},
+                   {"pressure_fields", seconds_fields},
                    {"wet_frequencies", seconds_wet},
                    {"write", seconds_write},
                    {"total", total.seconds()}};
-  write_json(dir / "summary.json", s);
+  s["pressure_field_files"] = nlohmann::json::array();
+  for (const auto& f : out.field_files) s["pressure_field_files"].push_back(f.string());
+  if (opt.write_tables) write_json(dir / "summary.json", s);
   log.info(stage, "fluid vs structural path: normal coordinates " + fmt("%.3f", 100 * dq.worst) +
                       " % (mode " + std::to_string(dq.index) + ", T = " + fmt("%.4g", dq.period) +
                       " s, heading " + fmt("%.4g", dq.heading_deg) + " deg), exciting forces " +

@@ -20,16 +20,22 @@
 //
 // Writes out_dir/response/: normal_coordinates.csv, displacements.csv, stresses.csv,
 // coefficients.csv, excitation.csv, wet_frequencies.csv and summary.json (dry and wet
-// frequencies, the peaks, the path differences, the transfer checks, timings).
+// frequencies, the peaks, the path differences, the transfer checks, timings), and the total
+// pressure on both meshes for ParaView: pressure_fluid_h<heading>.pvd (cell data p_re, p_im,
+// p_abs on the fluid panels, Pa per m) and pressure_structure_h<heading>.pvd (the same as point
+// data at the structural nodes), one .vtu per period, for the periods and headings of
+// ResponseStageOptions.
 #pragma once
 
 #include <Eigen/Core>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <utility>
 #include <vector>
 
 #include "core/CaseSpec.hpp"
 #include "core/Log.hpp"
+#include "core/SurfaceMesh.hpp"
 #include "pipeline/ModesStage.hpp"
 
 namespace flexwave {
@@ -62,14 +68,50 @@ struct ResponseInput {
   Eigen::MatrixXd restoring_pressure_only;
 };
 
+// The pressure per unit wave amplitude at one period and heading on both meshes (Pa per m,
+// phasors of e^{-i omega t}), columns kPressureTotal .. kPressureRadiation:
+//   incident p_I = i omega rho phi_I, diffraction p_S = i omega rho phi_S (scattered part),
+//   radiation p_R = i omega rho sum_j phi_j (-i omega q_j), total = p_I + p_S + p_R,
+// with q the normal coordinates of the path: on the fluid panels the fluid path's q and the panel
+// pressures; at the structural nodes the structural path's q and the transferred fields, as the
+// pressure that each node's consistent load applies (PressureTransferResult::nodal_forces f_i,
+// p_i = -f_i . a_i / |a_i|^2 with a_i = sum_e A_e n_e / nodes(e) over the wetted elements at the
+// node; exact for a constant field; zero at nodes of no wetted element). Not the smoothed field
+// evaluated at the nodes (node_pressure): that one disagrees with the Gauss-point field that
+// the loads and generalized forces use (docs/RENDER.md).
+enum PressureColumn { kPressureTotal = 0, kPressureIncident, kPressureDiffraction, kPressureRadiation };
+const char* pressure_column_name(int column);  // "total", "incident", "diffraction", "radiation"
+
+struct PressureSnapshot {
+  double period = 0, heading_deg = 0;
+  Eigen::MatrixXcd fluid;      // n_panels x 4
+  Eigen::MatrixXcd structure;  // n_structural_nodes x 4
+};
+
 struct ResponseOutcome {
   std::vector<ResponseFrequency> frequencies;  // one per period of the case, in its order
   int failed = 0;
   nlohmann::json summary;
+  // For the images: the wetted fluid mesh (the panels of the snapshots' fluid rows), the modes at
+  // its nodes ((3 n_nodes) x n_modes, row 3 i + k), the wetted structural elements.
+  SurfaceMesh fluid_mesh;
+  Eigen::MatrixXd fluid_node_modes;
+  std::vector<int> wetted_elements;
+  std::vector<PressureSnapshot> pressures;  // those of ResponseStageOptions::keep, solved ones
+  std::vector<std::filesystem::path> field_files;  // the PVD files written
+};
+
+struct ResponseStageOptions {
+  // (period s, heading deg) pairs whose pressures are kept in ResponseOutcome::pressures (each must
+  // be one of the case's periods and headings; others are ignored).
+  std::vector<std::pair<double, double>> keep;
+  // VTU/PVD files of the total pressure: for the kept pairs only, or every period and heading.
+  enum class Fields { none, kept, all } fields = Fields::kept;
+  bool write_tables = true;  // the CSV tables and summary.json of out_dir/response
 };
 
 ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& modes,
                                    const ResponseInput& input, const std::filesystem::path& out_dir,
-                                   Log& log);
+                                   Log& log, const ResponseStageOptions& opt = {});
 
 }  // namespace flexwave
