@@ -297,7 +297,6 @@ MeshSource read_mesh_source(TableReader& r, const std::filesystem::path& base_di
   return m;
 }
 
-
 // [render] (issue 7): the default images of `flexwave run`. Self-contained: reads the table into
 // c.render after [waves], so that image periods and headings can be checked against the case's.
 const std::vector<std::string> kCameraPresets{"iso_below", "iso_above", "side", "bottom", "top"};
@@ -357,8 +356,8 @@ void read_render(TableReader& top, CaseSpec& c, const std::filesystem::path& fil
     for (const toml::node& n : *images) {
       TableReader e(*n.as_table(), "render.images", file);
       ImageSpec im;
-      im.field = e.string("field", im.field,
-                          {"total", "incident", "diffraction", "radiation", "mode"});
+      im.field =
+          e.string("field", im.field, {"total", "incident", "diffraction", "radiation", "mode"});
       im.meshes = e.string("meshes", im.meshes, {"both", "fluid", "structure"});
       if (e.has("camera")) im.camera = read_camera(e, "camera", file, "render.images");
       if (im.field == "mode") {
@@ -366,7 +365,8 @@ void read_render(TableReader& top, CaseSpec& c, const std::filesystem::path& fil
       } else {
         im.part = e.string("part", im.part, {"real", "imag", "abs"});
         im.period = e.number("period", std::nullopt, kPositive, "s");
-        im.heading_deg = e.number("heading", std::nullopt, Range{-360.0, 360.0, false, false}, "deg");
+        im.heading_deg =
+            e.number("heading", std::nullopt, Range{-360.0, 360.0, false, false}, "deg");
         if (!near(c.periods, im.period))
           throw InputError(e.where(e.node("period")),
                            "[render.images] period " + num(im.period) +

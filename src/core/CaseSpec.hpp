@@ -90,19 +90,19 @@ struct CameraSpec {
 };
 
 struct ImageSpec {
-  std::string field = "total";  // total, incident, diffraction, radiation, mode
-  std::string part = "real";    // real, imag, abs (pressure fields)
-  double period = 0;            // s, one of the case's periods (pressure fields)
-  double heading_deg = 0;       // deg, one of the case's headings (pressure fields)
-  int mode = 0;                 // 1-based mode number (field = "mode")
-  std::string meshes = "both";  // both, fluid, structure
+  std::string field = "total";       // total, incident, diffraction, radiation, mode
+  std::string part = "real";         // real, imag, abs (pressure fields)
+  double period = 0;                 // s, one of the case's periods (pressure fields)
+  double heading_deg = 0;            // deg, one of the case's headings (pressure fields)
+  int mode = 0;                      // 1-based mode number (field = "mode")
+  std::string meshes = "both";       // both, fluid, structure
   std::optional<CameraSpec> camera;  // absent = RenderSpec::camera
 };
 
 struct RenderSpec {
   bool given = false;  // a [render] table was read (else the pipeline's built-in default set)
   std::vector<ImageSpec> images;
-  CameraSpec camera;  // default camera of the case's images and of `flexwave render`
+  CameraSpec camera;              // default camera of the case's images and of `flexwave render`
   int width = 900, height = 500;  // pixels
   // Total-pressure VTU/PVD fields of `flexwave run`: "images" (the periods and headings of the
   // images), "all" (every period and heading), "none".

@@ -67,7 +67,7 @@ WettedSubmesh wetted_submesh(const SurfaceMesh& structure, const std::vector<int
 namespace {
 
 Eigen::VectorXd part_of(const Eigen::VectorXcd& v, const std::string& part) {
-  return part == "real" ? Eigen::VectorXd(v.real())
+  return part == "real"   ? Eigen::VectorXd(v.real())
          : part == "imag" ? Eigen::VectorXd(v.imag())
                           : Eigen::VectorXd(v.cwiseAbs());
 }
@@ -101,7 +101,8 @@ ContourImage mode_image(const CaseSpec& c, const ModesOutcome& m, const Response
   Eigen::MatrixX3d u(n, 3);
   for (int i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) u(i, d) = m.modes.shapes(6 * i + d, j);
-  const double size = (mesh.nodes.colwise().maxCoeff() - mesh.nodes.colwise().minCoeff()).maxCoeff();
+  const double size =
+      (mesh.nodes.colwise().maxCoeff() - mesh.nodes.colwise().minCoeff()).maxCoeff();
   const double umax = u.rowwise().norm().maxCoeff();
   const double scale = umax > 0 ? 0.08 * size / umax : 1.0;
   std::vector<ContourPanel> panels;
@@ -114,9 +115,9 @@ ContourImage mode_image(const CaseSpec& c, const ModesOutcome& m, const Response
     Eigen::MatrixX3d uf(fm.node_count(), 3);
     for (int i = 0; i < fm.node_count(); ++i)
       for (int d = 0; d < 3; ++d) uf(i, d) = r->fluid_node_modes(3 * i + d, j);
-    panels.push_back(mode_shape_panel(fm, uf, scale,
-                                      "fluid mesh (transferred), " +
-                                          std::to_string(fm.element_count()) + " panels"));
+    panels.push_back(mode_shape_panel(
+        fm, uf, scale,
+        "fluid mesh (transferred), " + std::to_string(fm.element_count()) + " panels"));
   }
   ContourOptions o;
   o.width = width;
@@ -177,8 +178,8 @@ ContourImage pressure_image(const CaseSpec& c, const ModesOutcome& m, const Resp
       o.range_min = -*o.range_max;
     }
     if (st.size() && (st.minCoeff() < *o.range_min || st.maxCoeff() > *o.range_max))
-      range_note = "; scale of the fluid panels, structure " + fmt("%.3g", st.minCoeff()) +
-                   " .. " + fmt("%.3g", st.maxCoeff()) + " clipped";
+      range_note = "; scale of the fluid panels, structure " + fmt("%.3g", st.minCoeff()) + " .. " +
+                   fmt("%.3g", st.maxCoeff()) + " clipped";
   }
   const std::string field = pressure_column_name(q.column);
   o.field = (q.part == "real" ? "Re p" : q.part == "imag" ? "Im p" : "|p|");
@@ -223,7 +224,8 @@ std::vector<std::filesystem::path> write_case_images(const CaseSpec& c, const Mo
         if (same(x.period, im.period) && same(x.heading_deg, im.heading_deg)) s = &x;
       if (!s) {
         log.warning("images", "no pressure at T = " + fmt("%g", im.period) + " s, heading " +
-                               fmt("%g", im.heading_deg) + " deg (period failed?): image skipped");
+                                  fmt("%g", im.heading_deg) +
+                                  " deg (period failed?): image skipped");
         continue;
       }
       PressureImageRequest q;
@@ -444,8 +446,8 @@ std::vector<std::filesystem::path> write_response_plots(const CaseSpec& c, const
           [j](const ResponseFrequency& f, int h, int p) {
             return (p == 0 ? f.fluid : f.structure).response(static_cast<Eigen::Index>(j), h);
           },
-          dir / ("response_mode_" + std::string(num) + (frequency ? "_frequency" : "")),
-          frequency, true));
+          dir / ("response_mode_" + std::string(num) + (frequency ? "_frequency" : "")), frequency,
+          true));
   }
   for (std::size_t pt = 0; pt < c.output_points.size(); ++pt) {
     if (r.frequencies.empty() || !r.frequencies.front().solved ||

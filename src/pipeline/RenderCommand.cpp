@@ -19,7 +19,6 @@ namespace {
 
 using detail::fmt;
 
-
 }  // namespace
 
 void RenderRequest::validate() const {
@@ -108,7 +107,8 @@ int render_from_response(const CaseSpec& case_in, const RenderRequest& r,
     if (r.field == pressure_column_name(k)) q.column = k;
   q.part = r.part;
   q.meshes = r.mesh;
-  q.camera = r.camera.empty() ? c.render.camera : camera_preset(r.camera, "flexwave render --camera");
+  q.camera =
+      r.camera.empty() ? c.render.camera : camera_preset(r.camera, "flexwave render --camera");
   q.width = r.width > 0 ? r.width : c.render.width;
   q.height = r.height > 0 ? r.height : c.render.height;
   const PressureSnapshot& s = out.pressures.front();

@@ -29,13 +29,13 @@
 namespace flexwave {
 
 struct RenderRequest {
-  std::string field = "total";       // total, incident, diffraction, radiation
-  std::string part = "real";         // real, imag, abs
-  double period = 0.0;               // s, > 0; 0 = the case's first period
-  double heading_deg = 0.0;          // deg
-  std::string camera;                // iso_below, iso_above, side, bottom, top; "" = the case's
-  std::string mesh = "fluid";        // fluid, structure, both
-  int width = 0, height = 0;  // pixels; 0 = the case's [render] size
+  std::string field = "total";  // total, incident, diffraction, radiation
+  std::string part = "real";    // real, imag, abs
+  double period = 0.0;          // s, > 0; 0 = the case's first period
+  double heading_deg = 0.0;     // deg
+  std::string camera;           // iso_below, iso_above, side, bottom, top; "" = the case's
+  std::string mesh = "fluid";   // fluid, structure, both
+  int width = 0, height = 0;    // pixels; 0 = the case's [render] size
   bool edges = true;
   void validate() const;  // throws InputError naming the option
 };

@@ -162,14 +162,15 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
         if (same(t, c.periods[k]) && same(hd, c.headings_deg[static_cast<std::size_t>(h)]))
           keep[k][h] = 1;
       write_field[k][h] = opt.fields == ResponseStageOptions::Fields::all ||
-                    (opt.fields == ResponseStageOptions::Fields::kept && keep[k][h]);
+                          (opt.fields == ResponseStageOptions::Fields::kept && keep[k][h]);
     }
   std::vector<std::vector<PressureSnapshot>> snapshots(n_periods);
   std::vector<std::vector<char>> written(n_periods, std::vector<char>(nh, 0));
   const std::filesystem::path fields_dir = out_dir / "response" / "fields";
   const auto field_file = [&](const char* mesh, int h, double period) {
-    return std::string("pressure_") + mesh + "_h" + fmt("%g", c.headings_deg[static_cast<std::size_t>(h)]) +
-           "_T" + fmt("%g", period) + ".vtu";
+    return std::string("pressure_") + mesh + "_h" +
+           fmt("%g", c.headings_deg[static_cast<std::size_t>(h)]) + "_T" + fmt("%g", period) +
+           ".vtu";
   };
   double seconds_fields = 0;
   // The pressure at a structural node that its consistent load applies: with
@@ -183,7 +184,8 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
     const MeshElement& el = smesh.elements[static_cast<std::size_t>(e)];
     const Eigen::RowVector3d an =
         smesh.element_area(e) * smesh.element_normal(e).transpose() / el.node_count();
-    for (int a = 0; a < el.node_count(); ++a) lump_a.row(el.nodes[static_cast<std::size_t>(a)]) += an;
+    for (int a = 0; a < el.node_count(); ++a)
+      lump_a.row(el.nodes[static_cast<std::size_t>(a)]) += an;
   }
   const auto lumped = [&](const Eigen::VectorXcd& f) {
     Eigen::VectorXcd p = Eigen::VectorXcd::Zero(n_struct);
@@ -277,9 +279,8 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
                                        x->col(kPressureRadiation);
             if (write_field[k][h]) {
               const auto parts = [](const Eigen::VectorXcd& v) {
-                return std::vector<VtuField>{{"p_re", v.real()},
-                                             {"p_im", v.imag()},
-                                             {"p_abs", v.cwiseAbs()}};
+                return std::vector<VtuField>{
+                    {"p_re", v.real()}, {"p_im", v.imag()}, {"p_abs", v.cwiseAbs()}};
               };
               write_vtu(fields_dir / field_file("fluid", h, t.period), setup.fluid, {},
                         parts(ps.fluid.col(kPressureTotal)));
@@ -355,8 +356,8 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
       std::vector<PvdEntry> entries;
       for (std::size_t k = 0; k < n_periods; ++k)
         if (written[k][h])
-          entries.push_back({c.periods[k], std::filesystem::path("fields") /
-                                               field_file(mesh, h, c.periods[k])});
+          entries.push_back(
+              {c.periods[k], std::filesystem::path("fields") / field_file(mesh, h, c.periods[k])});
       if (entries.empty()) continue;
       const std::filesystem::path pvd =
           dir / (std::string("pressure_") + mesh + "_h" +
@@ -365,9 +366,9 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
       out.field_files.push_back(pvd);
     }
   if (opt.write_tables) {
-  q.write(dir / "normal_coordinates.csv");
-  coefficients.write(dir / "coefficients.csv");
-  excitation.write(dir / "excitation.csv");
+    q.write(dir / "normal_coordinates.csv");
+    coefficients.write(dir / "coefficients.csv");
+    excitation.write(dir / "excitation.csv");
   }
   if (recover && opt.write_tables) {
     displacements.write(dir / "displacements.csv");

@@ -79,7 +79,12 @@ struct ResponseInput {
 // node; exact for a constant field; zero at nodes of no wetted element). Not the smoothed field
 // evaluated at the nodes (node_pressure): that one disagrees with the Gauss-point field that
 // the loads and generalized forces use (docs/RENDER.md).
-enum PressureColumn { kPressureTotal = 0, kPressureIncident, kPressureDiffraction, kPressureRadiation };
+enum PressureColumn {
+  kPressureTotal = 0,
+  kPressureIncident,
+  kPressureDiffraction,
+  kPressureRadiation
+};
 const char* pressure_column_name(int column);  // "total", "incident", "diffraction", "radiation"
 
 struct PressureSnapshot {

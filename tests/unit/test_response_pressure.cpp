@@ -90,8 +90,7 @@ TEST(ResponsePressure, FluidTotalPressureBalancesTheEquationOfMotion) {
   const double w = 2 * kPi / 10.0;
   ASSERT_EQ(b.r.frequencies.front().fluid.response.rows(), 6);
   const Eigen::Matrix<cd, 6, 1> q = b.r.frequencies.front().fluid.response.col(0);
-  const Eigen::Matrix<cd, 6, 1> want =
-      (-w * w * b.m.modes.modal_mass + restoring).cast<cd>() * q;
+  const Eigen::Matrix<cd, 6, 1> want = (-w * w * b.m.modes.modal_mass + restoring).cast<cd>() * q;
   const double scale = restoring(2, 2);  // heave restoring of a 1 m motion
   for (int j = 0; j < 6; ++j)
     EXPECT_LT(std::abs(force[j] - want[j]) / (j < 3 ? scale : 45.0 * scale), 1e-8)
@@ -100,8 +99,8 @@ TEST(ResponsePressure, FluidTotalPressureBalancesTheEquationOfMotion) {
   // the 1 m heave restoring at this period, far above the 1e-8 balance).
   cd fid = 0;
   for (int e = 0; e < fm.element_count(); ++e)
-    fid -= (s.fluid(e, kPressureIncident) + s.fluid(e, kPressureDiffraction)) *
-           fm.element_area(e) * fm.element_normal(e).z();
+    fid -= (s.fluid(e, kPressureIncident) + s.fluid(e, kPressureDiffraction)) * fm.element_area(e) *
+           fm.element_normal(e).z();
   EXPECT_GT(std::abs(fid - want[2]) / scale, 0.01);
 }
 
