@@ -2,7 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
+#include <algorithm>
 #include <array>
+#include <limits>
+#include <unordered_map>
 #include <cmath>
 #include <sstream>
 
@@ -76,6 +79,211 @@ std::vector<GaussPoint> gauss_points(const SurfaceMesh& mesh, const std::vector<
   return out;
 }
 
+// A share of a fluid panel's area that belongs to one LF-S energy patch.
+struct PanelShare {
+  int patch = 0, panel = 0;
+  double fraction = 1;
+};
+struct EnergyPatches {
+  int count = 0;
+  std::vector<int> gauss_patch;  // per structural Gauss point
+  std::vector<PanelShare> panel_shares;
+};
+
+EnergyPatches smoothing_element_patches(const SmoothingMesh& mesh, const ParametricPoints& panels,
+                                        const ParametricPoints& gauss) {
+  EnergyPatches ep;
+  ep.count = mesh.element_count();
+  for (int c = 0; c < panels.size(); ++c)
+    ep.panel_shares.push_back({mesh.element_at(panels.patch[static_cast<std::size_t>(c)],
+                                               panels.uv[static_cast<std::size_t>(c)]),
+                               c, 1.0});
+  for (int g = 0; g < gauss.size(); ++g)
+    ep.gauss_patch.push_back(mesh.element_at(gauss.patch[static_cast<std::size_t>(g)],
+                                             gauss.uv[static_cast<std::size_t>(g)]));
+  return ep;
+}
+
+// Squared distance from p to the triangle abc (closest point by the Voronoi regions of the
+// triangle's features).
+double distance2_to_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                             const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return ap.squaredNorm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return bp.squaredNorm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (ap - (d1 / (d1 - d3)) * ab).squaredNorm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return cp.squaredNorm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (ap - (d2 / (d2 - d6)) * ac).squaredNorm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (bp - ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)).squaredNorm();
+  const double den = 1 / (va + vb + vc);
+  return (ap - (vb * den) * ab - (vc * den) * ac).squaredNorm();
+}
+
+// Nearest element of a set of surface elements, by a uniform grid of cells of the largest
+// element's size (each element listed in the cells its box, grown by one cell, touches).
+class NearestElement {
+ public:
+  NearestElement(const SurfaceMesh& mesh, const std::vector<int>& elements)
+      : mesh_(mesh), elements_(elements) {
+    lo_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::max());
+    Eigen::Vector3d hi = -lo_;
+    double size = 0;
+    for (int e : elements_) {
+      const auto [a, b] = box(e);
+      lo_ = lo_.cwiseMin(a);
+      hi = hi.cwiseMax(b);
+      size = std::max(size, (b - a).maxCoeff());
+    }
+    h_ = std::max(size, 1e-9 * std::max(1.0, (hi - lo_).maxCoeff()));
+    lo_ -= Eigen::Vector3d::Constant(2 * h_);
+    for (int k = 0; k < 3; ++k) n_[k] = static_cast<int>((hi(k) - lo_(k)) / h_) + 3;
+    for (std::size_t q = 0; q < elements_.size(); ++q) {
+      const auto [a, b] = box(elements_[q]);
+      const Eigen::Array3i i0 = cell(a - Eigen::Vector3d::Constant(h_)),
+                           i1 = cell(b + Eigen::Vector3d::Constant(h_));
+      for (int i = i0(0); i <= i1(0); ++i)
+        for (int j = i0(1); j <= i1(1); ++j)
+          for (int k = i0(2); k <= i1(2); ++k) cells_[key(i, j, k)].push_back(static_cast<int>(q));
+    }
+  }
+  // The element nearest to p (an index into elements).
+  int nearest(const Eigen::Vector3d& p) const {
+    const Eigen::Array3i c = cell(p);
+    const auto it = cells_.find(key(c(0), c(1), c(2)));
+    double best = std::numeric_limits<double>::max();
+    int out = -1;
+    const auto test = [&](int q) {
+      const double d = distance2(elements_[static_cast<std::size_t>(q)], p);
+      if (d < best) best = d, out = q;
+    };
+    if (it != cells_.end())
+      for (int q : it->second) test(q);
+    // Farther than one cell from every listed element (or outside the grid): all of them.
+    if (out < 0 || best > h_ * h_)
+      for (int q = 0; q < static_cast<int>(elements_.size()); ++q) test(q);
+    return out;
+  }
+
+ private:
+  Eigen::Vector3d node(int e, int a) const {
+    const MeshElement& el = mesh_.elements[static_cast<std::size_t>(e)];
+    return mesh_.nodes.row(el.nodes[static_cast<std::size_t>(a)]).transpose();
+  }
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> box(int e) const {
+    Eigen::Vector3d a = node(e, 0), b = a;
+    for (int k = 1; k < mesh_.elements[static_cast<std::size_t>(e)].node_count(); ++k) {
+      a = a.cwiseMin(node(e, k));
+      b = b.cwiseMax(node(e, k));
+    }
+    return {a, b};
+  }
+  double distance2(int e, const Eigen::Vector3d& p) const {
+    double d = distance2_to_triangle(p, node(e, 0), node(e, 1), node(e, 2));
+    if (!mesh_.elements[static_cast<std::size_t>(e)].is_triangle())
+      d = std::min(d, distance2_to_triangle(p, node(e, 0), node(e, 2), node(e, 3)));
+    return d;
+  }
+  Eigen::Array3i cell(const Eigen::Vector3d& p) const {
+    Eigen::Array3i c;
+    for (int k = 0; k < 3; ++k)
+      c(k) = std::clamp(static_cast<int>(std::floor((p(k) - lo_(k)) / h_)), 0, n_[k] - 1);
+    return c;
+  }
+  long long key(int i, int j, int k) const {
+    return (static_cast<long long>(i) * n_[1] + j) * n_[2] + k;
+  }
+  const SurfaceMesh& mesh_;
+  const std::vector<int>& elements_;
+  Eigen::Vector3d lo_;
+  double h_ = 1;
+  std::array<int, 3> n_{};
+  std::unordered_map<long long, std::vector<int>> cells_;
+};
+
+// Each wetted structural element joins the cell of its centroid on the smoothing mesh's grid
+// coarsened c times along u and v, c the smallest integer with c^2 (elements per macroelement) >=
+// patch_elements rounded (so a patch holds several non-coplanar facets of a curved body and can
+// take up a force in every direction: a single flat facet cannot, int p n dA being parallel to its
+// normal); the patches are the cells that hold an element, numbered in order. Each panel is cut
+// into subdivision x subdivision bilinear sub-panels whose centres go to the nearest element.
+EnergyPatches structural_element_patches(const SmoothingMesh& mesh, const FluidPanels& fluid,
+                                         const SurfaceMesh& sm, const std::vector<int>& wetted,
+                                         const std::vector<GaussPoint>& gp, double tolerance,
+                                         int subdivision, int patch_elements) {
+  EnergyPatches ep;
+  const double per_macro =
+      static_cast<double>(wetted.size()) / static_cast<double>(mesh.element_count());
+  const int coarsening =
+      std::max(1, static_cast<int>(std::lround(std::sqrt(patch_elements / per_macro))));
+  Eigen::MatrixX3d xc(static_cast<Eigen::Index>(wetted.size()), 3);
+  for (std::size_t k = 0; k < wetted.size(); ++k)
+    xc.row(static_cast<Eigen::Index>(k)) = sm.element_centroid(wetted[k]).transpose();
+  const ParametricPoints where = mesh.domain().locate(xc, tolerance, "structural element centroid");
+  std::vector<int> macro_patch(static_cast<std::size_t>(mesh.element_count()), -1);
+  std::vector<int> element_patch(static_cast<std::size_t>(sm.element_count()), -1);
+  for (std::size_t k = 0; k < wetted.size(); ++k) {
+    // The macroelement of the centroid on a grid coarser by `coarsening` along u and v.
+    const int pk = where.patch[k];
+    const PatchGrid& grid = mesh.grids()[static_cast<std::size_t>(pk)];
+    const Eigen::Vector2d lo = mesh.domain().patch(pk).lower(), hi = mesh.domain().patch(pk).upper();
+    const int cu = std::max(1, grid.nu / coarsening), cv = std::max(1, grid.nv / coarsening);
+    const int iu = std::clamp(static_cast<int>(std::floor((where.uv[k].x() - lo.x()) / (hi.x() - lo.x()) * cu)), 0, cu - 1);
+    const int iv = std::clamp(static_cast<int>(std::floor((where.uv[k].y() - lo.y()) / (hi.y() - lo.y()) * cv)), 0, cv - 1);
+    const int m = mesh.element_at(pk, lo + Eigen::Vector2d((iu + 0.5) / cu * (hi.x() - lo.x()), (iv + 0.5) / cv * (hi.y() - lo.y())));
+    int& id = macro_patch[static_cast<std::size_t>(m)];
+    if (id < 0) id = ep.count++;
+    element_patch[static_cast<std::size_t>(wetted[k])] = id;
+  }
+  for (const GaussPoint& g : gp) ep.gauss_patch.push_back(element_patch[static_cast<std::size_t>(g.element)]);
+  const NearestElement finder(sm, wetted);
+  const int np = static_cast<int>(fluid.centroids.rows());
+  const bool whole = fluid.corners.rows() != np;
+  const int n = whole ? 1 : subdivision;
+  std::vector<double> share(static_cast<std::size_t>(ep.count), 0.0);
+  std::vector<int> touched;
+  for (int c = 0; c < np; ++c) {
+    touched.clear();
+    double total = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        Eigen::Vector3d x = fluid.centroids.row(c).transpose();
+        double w = 1;
+        if (!whole) {
+          const double s = -1 + (2 * i + 1.0) / n, t = -1 + (2 * j + 1.0) / n;
+          const auto corner = [&](int a) -> Eigen::Vector3d {
+            return fluid.corners.block<1, 3>(c, 3 * a).transpose();
+          };
+          x = 0.25 * ((1 - s) * (1 - t) * corner(0) + (1 + s) * (1 - t) * corner(1) +
+                      (1 + s) * (1 + t) * corner(2) + (1 - s) * (1 + t) * corner(3));
+          const Eigen::Vector3d xs = 0.25 * (-(1 - t) * corner(0) + (1 - t) * corner(1) +
+                                             (1 + t) * corner(2) - (1 + t) * corner(3));
+          const Eigen::Vector3d xt = 0.25 * (-(1 - s) * corner(0) - (1 + s) * corner(1) +
+                                             (1 + s) * corner(2) + (1 - s) * corner(3));
+          w = xs.cross(xt).norm();
+        }
+        const int e = wetted[static_cast<std::size_t>(finder.nearest(x))];
+        const int id = element_patch[static_cast<std::size_t>(e)];
+        if (share[static_cast<std::size_t>(id)] == 0) touched.push_back(id);
+        share[static_cast<std::size_t>(id)] += w;
+        total += w;
+      }
+    for (int id : touched) {
+      ep.panel_shares.push_back({id, c, share[static_cast<std::size_t>(id)] / total});
+      share[static_cast<std::size_t>(id)] = 0;
+    }
+  }
+  return ep;
+}
+
 void check_finite(const Eigen::MatrixXd& m, const char* what) {
   if (!m.allFinite())
     throw InputError("pressure transfer", std::string(what) + " contain NaN or Inf",
@@ -107,6 +315,10 @@ void PressureTransferOptions::validate() const {
     throw InputError("pressure transfer options", "gamma_max must be positive and finite");
   if (!(constraint_tolerance > 0 && constraint_tolerance < 1))
     throw InputError("pressure transfer options", "constraint_tolerance must lie in (0, 1)");
+  if (panel_subdivision < 1 || panel_subdivision > 64)
+    throw InputError("pressure transfer options", "panel_subdivision must lie in 1..64");
+  if (patch_elements < 1)
+    throw InputError("pressure transfer options", "patch_elements must be >= 1");
   if (!(projection_tolerance >= 0))
     throw InputError("pressure transfer options", "projection_tolerance must be >= 0");
 }
@@ -131,11 +343,16 @@ FluidPanels fluid_panels(const SurfaceMesh& fluid, const Eigen::MatrixXd& centro
   f.normals.resize(np, 3);
   f.areas.resize(np);
   f.normal_modes.resize(np, centroid_modes.cols());
+  f.corners.resize(np, 12);
   for (int c = 0; c < np; ++c) {
     f.centroids.row(c) = fluid.element_centroid(c).transpose();
     const Eigen::Vector3d n = fluid.element_normal(c);
     f.normals.row(c) = n.transpose();
     f.areas(c) = fluid.element_area(c);
+    const MeshElement& el = fluid.elements[static_cast<std::size_t>(c)];
+    for (int a = 0; a < 4; ++a)
+      f.corners.block<1, 3>(c, 3 * a) =
+          fluid.nodes.row(el.nodes[static_cast<std::size_t>(std::min(a, el.node_count() - 1))]);
     for (Eigen::Index i = 0; i < centroid_modes.cols(); ++i)
       f.normal_modes(c, i) = -n.dot(centroid_modes.block<3, 1>(3 * c, i));
   }
@@ -243,47 +460,64 @@ PressureTransfer::PressureTransfer(SmoothingMesh mesh, FluidPanels fluid,
 
   Eigen::SparseMatrix<double> extra;
   if (options_.method == PressureMethod::lf_s && nm > 0) {
-    // Energy patches = smoothing macroelements; gamma_i from a unit pressure (the seed's ratio
-    // mean(p^2) / Fbar_i^2 with |p| = 1, which keeps K independent of the field), Fbar_i the RMS
-    // over the macroelements of sum_c |z_ic| A_c (FORMULATION.md 4, [R]), capped at gamma_max
-    // times the gamma of the mode with the largest Fbar (3.12b made dimensionless).
-    const int ne = mesh.element_count();
-    std::vector<int> panel_element(static_cast<std::size_t>(np));
+    // Energy patches and the fluid and structural work in each (FORMULATION.md 4; see the
+    // header): every structural Gauss point and every share of a fluid panel belongs to one patch.
+    const EnergyPatches ep =
+        options_.energy_patches == EnergyPatchKind::smoothing_elements
+            ? smoothing_element_patches(mesh, panels, gauss)
+            : structural_element_patches(mesh, fluid_, sm, structure_.wetted_elements, gp, tol,
+                                         options_.panel_subdivision, options_.patch_elements);
+    const int ne = ep.count;
+    const Eigen::MatrixXd lt_psi = Eigen::MatrixXd(l.transpose() * structure_.modes);  // ng x nm
+    // Scale of mode i's work per patch: Fbar_i, the RMS over the patches of the work a unit
+    // pressure does (fluid side, sum |z_ic| A_c), or of the modal displacement's magnitude
+    // (sum w_g |psi_i(g)| on the structural side) with GammaScale::displacement.
     Eigen::MatrixXd fbar = Eigen::MatrixXd::Zero(ne, nm);
-    for (int c = 0; c < np; ++c) {
-      const int e = mesh.element_at(panels.patch[static_cast<std::size_t>(c)],
-                                    panels.uv[static_cast<std::size_t>(c)]);
-      panel_element[static_cast<std::size_t>(c)] = e;
-      fbar.row(e) += fluid_weights_.col(c).cwiseAbs().transpose();
+    if (options_.gamma_scale == GammaScale::normal_work) {
+      for (const PanelShare& s : ep.panel_shares)
+        fbar.row(s.patch) += s.fraction * fluid_weights_.col(s.panel).cwiseAbs().transpose();
+    } else {
+      for (int g = 0; g < ng; ++g) {
+        const GaussPoint& q = gp[static_cast<std::size_t>(g)];
+        const MeshElement& el = sm.elements[static_cast<std::size_t>(q.element)];
+        for (int i = 0; i < nm; ++i) {
+          Eigen::Vector3d u = Eigen::Vector3d::Zero();
+          for (int a = 0; a < el.node_count(); ++a)
+            u += q.n[static_cast<std::size_t>(a)] *
+                 structure_.modes.block<3, 1>(3 * el.nodes[static_cast<std::size_t>(a)], i);
+          fbar(ep.gauss_patch[static_cast<std::size_t>(g)], i) += q.weight * u.norm();
+        }
+      }
     }
     Eigen::VectorXd f2(nm), gamma = Eigen::VectorXd::Zero(nm);
     for (int i = 0; i < nm; ++i) f2(i) = fbar.col(i).squaredNorm() / ne;
     const double f2max = f2.maxCoeff();
-    // The cap is relative to the best-determined mode; modes with no wetted normal displacement
-    // (below constraint_tolerance of the largest) get no penalty.
+    // Modes whose scale is below constraint_tolerance of the largest get no penalty: with the
+    // normal-work scale those that do no work on the fluid mesh; with the displacement scale only
+    // modes that do not move the wetted surface, so a mode that does (nearly) no work on the fluid
+    // mesh but some on the faceted structure (roll of the half-cylinder about its axis) is held
+    // to the fluid's (nearly) zero.
     const double tol2 = options_.constraint_tolerance * options_.constraint_tolerance;
     for (int i = 0; i < nm; ++i)
       if (f2(i) > tol2 * f2max) gamma(i) = std::min(options_.gamma_max / f2max, 1.0 / f2(i));
     summary_.gamma.assign(gamma.data(), gamma.data() + nm);
+    summary_.energy_patches = ne;
     const Eigen::VectorXd sg = gamma.cwiseSqrt();
     // P (ne nm x ng): sqrt(gamma_i) w_g z_i(g), so W^e = P_e p(gauss); Q likewise for the panels.
-    const Eigen::MatrixXd lt_psi = Eigen::MatrixXd(l.transpose() * structure_.modes);  // ng x nm
     std::vector<Eigen::Triplet<double>> tp, tq;
     for (int g = 0; g < ng; ++g) {
-      const int e = mesh.element_at(gauss.patch[static_cast<std::size_t>(g)],
-                                    gauss.uv[static_cast<std::size_t>(g)]);
+      const int e = ep.gauss_patch[static_cast<std::size_t>(g)];
       for (int i = 0; i < nm; ++i)
         if (lt_psi(g, i) != 0) tp.emplace_back(e * nm + i, g, sg(i) * lt_psi(g, i));
     }
-    for (int c = 0; c < np; ++c)
+    for (const PanelShare& s : ep.panel_shares)
       for (int i = 0; i < nm; ++i)
-        if (fluid_weights_(i, c) != 0)
-          tq.emplace_back(panel_element[static_cast<std::size_t>(c)] * nm + i, c,
-                          sg(i) * fluid_weights_(i, c));
-    Eigen::SparseMatrix<double> p(ne * nm, ng), q(ne * nm, np);
-    p.setFromTriplets(tp.begin(), tp.end());
+        if (fluid_weights_(i, s.panel) != 0)
+          tq.emplace_back(s.patch * nm + i, s.panel, sg(i) * s.fraction * fluid_weights_(i, s.panel));
+    Eigen::SparseMatrix<double> pm(ne * nm, ng), q(ne * nm, np);
+    pm.setFromTriplets(tp.begin(), tp.end());
     q.setFromTriplets(tq.begin(), tq.end());
-    const Eigen::SparseMatrix<double> pe = p * eg;
+    const Eigen::SparseMatrix<double> pe = pm * eg;
     extra = options_.lambda * Eigen::SparseMatrix<double>(pe.transpose() * pe);
     lfs_rhs_ = options_.lambda * Eigen::SparseMatrix<double>(pe.transpose() * q);
   }

@@ -36,6 +36,31 @@ namespace flexwave {
 enum class PressureMethod { pure, gf_s, gf_f, lf_s };
 const char* to_string(PressureMethod m);
 
+// LF-S energy patches.
+enum class EnergyPatchKind {
+  // Groups of whole structural elements: each wetted structural element joins the smoothing
+  // macroelement that holds its centroid (so a structural mesh coarser than the smoothing mesh
+  // gives one patch per element); every fluid panel is split among the structural elements it
+  // covers (sub-panel points, each to the nearest element), so both sides of a patch integrate
+  // over the same surface and the patch targets add up to the fluid's generalized forces.
+  structural_elements,
+  // The smoothing macroelements themselves (Huang 2004, 3.4.1.4 read literally): panels by their
+  // centroid, structural Gauss points by their location. Exact only where the panels, the
+  // structural elements and the macroelements share their edges (the box).
+  smoothing_elements,
+};
+// The LF-S scaling gamma_i = 1 / Fbar_i^2 (3.12) with Fbar_i the RMS over the patches of
+enum class GammaScale {
+  // the work a unit modal displacement magnitude |psi_i| does under a unit pressure (structural
+  // side): modes that are nearly tangential to the wetted surface (roll and pitch of a sphere
+  // about its centre, roll of a cylinder about its axis) keep the weight of the others.
+  displacement,
+  // the fluid-side work of a unit pressure, sum_c |psi_i . n| A_c: nearly tangential modes get up
+  // to gamma_max times the weight of the others (their geometric discretisation error then
+  // dominates the penalty).
+  normal_work,
+};
+
 struct PressureTransferOptions {
   PressureMethod method = PressureMethod::lf_s;
   SmoothingOptions smoothing{1.0, 0.0, PenaltyWeights::area_fraction};  // seed: beta = 0, 4-to-1
@@ -43,6 +68,14 @@ struct PressureTransferOptions {
   // Cap of the LF-S mode scaling (3.12b), relative to the gamma of the mode with the largest
   // generalized force: gamma_i <= gamma_max / Fbar_max^2. > 0.
   double gamma_max = 1e4;
+  EnergyPatchKind energy_patches = EnergyPatchKind::structural_elements;
+  GammaScale gamma_scale = GammaScale::displacement;
+  // Sub-panel points per panel edge for splitting panels among structural elements (1..64).
+  int panel_subdivision = 6;
+  // structural_elements: about this many structural elements per energy patch at least (sets how
+  // much coarser than the smoothing mesh the patch grid is; a structural mesh finer than the
+  // smoothing mesh by this factor keeps one patch per macroelement). >= 1.
+  int patch_elements = 9;
   // GF-S/GF-F: modes whose constraint row is below this fraction of the largest are dropped (no
   // wetted normal displacement), and the Schur complement is solved in the least-squares sense
   // with this relative rank threshold.
@@ -58,6 +91,9 @@ struct FluidPanels {
   Eigen::VectorXd areas;         // m^2
   Eigen::MatrixX3d normals;      // unit, out of the structure
   Eigen::MatrixXd normal_modes;  // n_panels x n_modes: phi_i . n at the centroid (n into the body)
+  // Corners, n_panels x 12 (x y z of up to four corners; a triangle repeats its third). Empty:
+  // each panel is taken whole at its centroid by the LF-S structural-element patches.
+  Eigen::MatrixXd corners;
 };
 // From a panel mesh and the transferred modes at its centroids, (3 n_panels) x n_modes with row
 // 3 c + k = component k at centroid c (the first rows of transfer_mode_shapes' result).
@@ -80,6 +116,7 @@ struct PressureTransferSummary {
   int constrained_modes = 0;  // GF: modes kept in the KKT system, and the rank used
   int constraint_rank = 0;
   std::vector<double> gamma;  // LF-S scaling per mode
+  int energy_patches = 0;     // LF-S
   int factorisations = 0;     // of K (always 1 per transfer)
   double max_distance = 0;    // m, of any located point off its patch
   double seconds = 0;         // set-up
