@@ -4,10 +4,10 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <array>
-#include <limits>
-#include <unordered_map>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <unordered_map>
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
@@ -234,16 +234,23 @@ EnergyPatches structural_element_patches(const SmoothingMesh& mesh, const FluidP
     // The macroelement of the centroid on a grid coarser by `coarsening` along u and v.
     const int pk = where.patch[k];
     const PatchGrid& grid = mesh.grids()[static_cast<std::size_t>(pk)];
-    const Eigen::Vector2d lo = mesh.domain().patch(pk).lower(), hi = mesh.domain().patch(pk).upper();
+    const Eigen::Vector2d lo = mesh.domain().patch(pk).lower(),
+                          hi = mesh.domain().patch(pk).upper();
     const int cu = std::max(1, grid.nu / coarsening), cv = std::max(1, grid.nv / coarsening);
-    const int iu = std::clamp(static_cast<int>(std::floor((where.uv[k].x() - lo.x()) / (hi.x() - lo.x()) * cu)), 0, cu - 1);
-    const int iv = std::clamp(static_cast<int>(std::floor((where.uv[k].y() - lo.y()) / (hi.y() - lo.y()) * cv)), 0, cv - 1);
-    const int m = mesh.element_at(pk, lo + Eigen::Vector2d((iu + 0.5) / cu * (hi.x() - lo.x()), (iv + 0.5) / cv * (hi.y() - lo.y())));
+    const int iu = std::clamp(
+        static_cast<int>(std::floor((where.uv[k].x() - lo.x()) / (hi.x() - lo.x()) * cu)), 0,
+        cu - 1);
+    const int iv = std::clamp(
+        static_cast<int>(std::floor((where.uv[k].y() - lo.y()) / (hi.y() - lo.y()) * cv)), 0,
+        cv - 1);
+    const int m = mesh.element_at(pk, lo + Eigen::Vector2d((iu + 0.5) / cu * (hi.x() - lo.x()),
+                                                           (iv + 0.5) / cv * (hi.y() - lo.y())));
     int& id = macro_patch[static_cast<std::size_t>(m)];
     if (id < 0) id = ep.count++;
     element_patch[static_cast<std::size_t>(wetted[k])] = id;
   }
-  for (const GaussPoint& g : gp) ep.gauss_patch.push_back(element_patch[static_cast<std::size_t>(g.element)]);
+  for (const GaussPoint& g : gp)
+    ep.gauss_patch.push_back(element_patch[static_cast<std::size_t>(g.element)]);
   const NearestElement finder(sm, wetted);
   const int np = static_cast<int>(fluid.centroids.rows());
   const bool whole = fluid.corners.rows() != np;
@@ -329,6 +336,7 @@ std::string PressureTransferSummary::text() const {
     << " structural nodes (" << gauss_points << " Gauss points), " << modes << " modes";
   if (method == PressureMethod::gf_s || method == PressureMethod::gf_f)
     s << ", " << constrained_modes << " constrained (rank " << constraint_rank << ")";
+  if (method == PressureMethod::lf_s) s << ", " << energy_patches << " energy patches";
   s << ", " << factorisations << " factorisation, max distance off the patches " << max_distance
     << " m, set up in " << seconds << " s; " << smoothing.text();
   return s.str();
@@ -513,7 +521,8 @@ PressureTransfer::PressureTransfer(SmoothingMesh mesh, FluidPanels fluid,
     for (const PanelShare& s : ep.panel_shares)
       for (int i = 0; i < nm; ++i)
         if (fluid_weights_(i, s.panel) != 0)
-          tq.emplace_back(s.patch * nm + i, s.panel, sg(i) * s.fraction * fluid_weights_(i, s.panel));
+          tq.emplace_back(s.patch * nm + i, s.panel,
+                          sg(i) * s.fraction * fluid_weights_(i, s.panel));
     Eigen::SparseMatrix<double> pm(ne * nm, ng), q(ne * nm, np);
     pm.setFromTriplets(tp.begin(), tp.end());
     q.setFromTriplets(tq.begin(), tq.end());

@@ -5,8 +5,9 @@
 //   gf_s  : Phi_SEA + one Lagrange multiplier per mode, structural virtual work = fluid generalized
 //           force exactly (3.9, 3.16-3.18), solved by the Schur complement of the KKT system,
 //   gf_f  : the same constraint integrated over the fluid panels (3.10, 3.13, 3.19),
-//   lf_s  : Phi_SEA + lambda sum_e sum_i gamma_i (W^e_si - F^e_fi)^2 over the smoothing elements
-//           (3.11-3.15, 3.21-3.23), K stays sparse and SPD.
+//   lf_s  : Phi_SEA + lambda sum_e sum_i gamma_i (W^e_si - F^e_fi)^2 over the energy patches
+//           (3.11-3.15, 3.21-3.23; the patches and gamma: EnergyPatchKind, GammaScale), K stays
+//           sparse and SPD.
 // The smoothed field is evaluated at the structural nodes and at the structural Gauss points; the
 // consistent nodal forces and the structural generalized forces use the Gauss-point values, the
 // same ones the constraint H uses (FORMULATION.md 4, [R] item 4), so for gf_s the energy equality

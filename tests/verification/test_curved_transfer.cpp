@@ -33,7 +33,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 struct MethodErrors {
-  double worst = 0;          // over fields and periods
+  double worst = 0;  // over fields and periods
   // RMS over the structural nodes of p - p_pure, relative to the RMS of p_pure, worst field.
   double pressure_departure = 0;
 };
@@ -101,10 +101,10 @@ CurvedResult check_case(const std::string& name, const std::vector<double>& peri
     }
   }
   for (int k = 0; k < 4; ++k)
-    std::printf("%s, %s: generalized forces worst %.3f %%, nodal pressures off pure smoothing by "
-                "up to %.1f %%\n",
-                name.c_str(), names[k], 100 * errors[k]->worst,
-                100 * errors[k]->pressure_departure);
+    std::printf(
+        "%s, %s: generalized forces worst %.3f %%, nodal pressures off pure smoothing by "
+        "up to %.1f %%\n",
+        name.c_str(), names[k], 100 * errors[k]->worst, 100 * errors[k]->pressure_departure);
   return res;
 }
 
