@@ -1,5 +1,5 @@
 // Pressure transfer on the seed's curved rigid bodies (Huang 2004 ch. 4; issue 5): the
-// hemisphere (432 panels -> the 12 x 8 faceted structure) and the half-cylinder, as the transfer
+// hemisphere (432 panels -> 60 faceted structural elements) and the half-cylinder, as the transfer
 // stage builds them (cases/hemisphere, cases/halfcylinder: modes, mode transfer, the case's
 // [smoothing] settings). For every radiation field (one per rigid mode) and the diffraction field
 // of every heading at a short and a long period, the structural generalized forces against the
