@@ -37,8 +37,9 @@ include(FlexwaveLibrary)
 flexwave_library(flexwave_core src/core DEPS Eigen3::Eigen)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)  # STL/OBJ/PLY/OFF/glTF meshes (io/AssimpMeshReader.cpp)
+pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)  # Capytaine-layout .nc (io/NetcdfWriter.cpp)
 flexwave_library(flexwave_io io DEPS flexwave_core PkgConfig::TOMLPP nlohmann_json::nlohmann_json
-  assimp::assimp)
+  assimp::assimp PkgConfig::NETCDF)
 flexwave_library(flexwave_structure solver/structure
   DEPS flexwave_core Spectra::Spectra FlexwaveSuiteSparse::cholmod OpenMP::OpenMP_CXX)
 find_package(LAPACK REQUIRED)

@@ -14,7 +14,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(build-essential cmake pkg-config git
   libeigen3-dev libspectra-dev libsuitesparse-dev libopenblas-dev liblapacke-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  calculix-ccx coinor-libipopt-dev libosmesa6-dev libcairo2-dev fonts-dejavu-core libassimp-dev)
+  calculix-ccx coinor-libipopt-dev libosmesa6-dev libcairo2-dev fonts-dejavu-core libassimp-dev
+  libnetcdf-dev)
 
 install_missing() {
   local missing=()

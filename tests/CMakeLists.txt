@@ -201,3 +201,60 @@ add_test(NAME e2e.transfer_box_imported
           --out ${CMAKE_BINARY_DIR}/test-out/transfer-box-imported)
 set_tests_properties(e2e.transfer_box_imported PROPERTIES LABELS "e2e" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "LF-S  structural vs fluid generalized forces")
+# WAMIT and NetCDF files (issue 8 item 3): `flexwave hydro` on the hemisphere (rigid) and `flexwave
+# run` on the box write them beside their CSV tables.
+add_test(NAME e2e.hydro_hemisphere_exports
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere/hydro -DNAME=hemisphere
+          "-DEXTS=out;1;2;3;4;hst;mmx;cfg" -DNC=hemisphere.nc -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_exports.cmake)
+set_tests_properties(e2e.hydro_hemisphere_exports PROPERTIES LABELS "e2e;hydro;formats"
+  DEPENDS e2e.hydro_hemisphere)
+add_test(NAME e2e.run_box_exports
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-run/response -DNAME=box
+          "-DEXTS=out;1;2;3;4;hst;mmx;cfg" -DNC=box.nc -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_exports.cmake)
+set_tests_properties(e2e.run_box_exports PROPERTIES LABELS "e2e;formats" DEPENDS e2e.run_box)
+# `flexwave compare` (issue 8 item 4): the hemisphere's hydro results against Hulme's heave A and
+# B (cases/hemisphere/reference/hulme_heave.csv), the 14 tabulated K a inside the case's periods.
+# At Hulme's own periods (tests/e2e/hemisphere_hulme_periods.toml, no interpolation) A and B are
+# within 0.5 % (0.43 % and 0.48 % measured, docs VERIFICATION.md); on the case's 1-s grid the cubic
+# interpolation of ours to Hulme's K a adds up to 0.15 % to B at K a = 4 (T = 6.73 s, between our
+# last two periods, where B falls by a factor 2.4): A within 0.5 %, B within 0.7 %.
+add_test(NAME e2e.compare_hemisphere
+  COMMAND flexwave compare ${CMAKE_SOURCE_DIR}/cases/hemisphere
+          --reference ${CMAKE_SOURCE_DIR}/cases/hemisphere/reference/hulme_heave.csv --quiet
+          --out ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere)
+set_tests_properties(e2e.compare_hemisphere PROPERTIES LABELS "e2e;hydro;formats"
+  DEPENDS e2e.hydro_hemisphere PASS_REGULAR_EXPRESSION "reference values outside our periods")
+add_test(NAME e2e.compare_hemisphere_table
+  COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere/compare/differences.csv
+          "-DROWS=added_mass:3-3:0.005;damping:3-3:0.007" -DMIN_POINTS=14
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_compare.cmake)
+set_tests_properties(e2e.compare_hemisphere_table PROPERTIES LABELS "e2e;hydro;formats"
+  DEPENDS e2e.compare_hemisphere)
+add_test(NAME e2e.compare_hemisphere_plot
+  COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere/compare/plots/added_mass_3-3.svg)
+set_tests_properties(e2e.compare_hemisphere_plot PROPERTIES LABELS "e2e;hydro;formats"
+  DEPENDS e2e.compare_hemisphere PASS_REGULAR_EXPRESSION "<svg")
+add_test(NAME e2e.hydro_hulme_periods
+  COMMAND flexwave hydro ${CMAKE_CURRENT_SOURCE_DIR}/e2e/hemisphere_hulme_periods.toml --quiet
+          --out ${CMAKE_BINARY_DIR}/test-out/hydro-hulme-periods)
+set_tests_properties(e2e.hydro_hulme_periods PROPERTIES LABELS "e2e;hydro;formats" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "equilibrium PASSED")
+add_test(NAME e2e.compare_hulme_periods
+  COMMAND flexwave compare ${CMAKE_CURRENT_SOURCE_DIR}/e2e/hemisphere_hulme_periods.toml
+          --reference ${CMAKE_SOURCE_DIR}/cases/hemisphere/reference/hulme_heave.csv --quiet
+          --out ${CMAKE_BINARY_DIR}/test-out/hydro-hulme-periods)
+set_tests_properties(e2e.compare_hulme_periods PROPERTIES LABELS "e2e;hydro;formats"
+  DEPENDS e2e.hydro_hulme_periods)
+add_test(NAME e2e.compare_hulme_periods_table
+  COMMAND ${CMAKE_COMMAND}
+          -DFILE=${CMAKE_BINARY_DIR}/test-out/hydro-hulme-periods/compare/differences.csv
+          "-DROWS=added_mass:3-3:0.005;damping:3-3:0.005" -DMIN_POINTS=14
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_compare.cmake)
+set_tests_properties(e2e.compare_hulme_periods_table PROPERTIES LABELS "e2e;hydro;formats"
+  DEPENDS e2e.compare_hulme_periods)
+# Without results: a clear error naming the command to run.
+add_test(NAME e2e.compare_without_results
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:flexwave>
+          "-DARGS=compare|${CMAKE_SOURCE_DIR}/cases/box|--reference|${CMAKE_SOURCE_DIR}/cases/hemisphere/reference/hulme_heave.csv|--out|${CMAKE_BINARY_DIR}/test-out/compare-empty" -DCODE=2
+          "-DMESSAGE=run `flexwave hydro" -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/expect_failure.cmake)
+set_tests_properties(e2e.compare_without_results PROPERTIES LABELS "e2e;formats")

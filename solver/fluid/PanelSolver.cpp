@@ -488,6 +488,8 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
   r.excitation_pressure =
       -i1 * omega * rho *
       (wn.transpose().cast<cd>() * (r.incident_potential + r.scattered_potential));
+  r.excitation_froude_krylov =
+      -i1 * omega * rho * (wn.transpose().cast<cd>() * r.incident_potential);
   r.excitation_haskind = -i1 * omega * rho *
                          (wn.transpose().cast<cd>() * r.incident_potential -
                           r.radiation_potential.transpose() * (area.asDiagonal() * dphi_i));

@@ -10,6 +10,7 @@
 #include "core/Error.hpp"
 #include "io/CaseReader.hpp"
 #include "pipeline/CheckCommand.hpp"
+#include "pipeline/CompareCommand.hpp"
 #include "pipeline/DefaultCase.hpp"
 #include "pipeline/HydroStage.hpp"
 #include "pipeline/HydrostaticsStage.hpp"
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "flexwave 0.1.0");
 
   CaseArgs run_args, modes_args, hydro_args, hydrostatics_args, render_args, check_args,
-      transfer_args;
+      transfer_args, compare_args;
   CLI::App* run = app.add_subcommand(
       "run",
       "run the whole pipeline on a case (no CASE: the embedded barge): dry modes, hydrostatic "
@@ -92,6 +93,16 @@ int main(int argc, char** argv) {
                      "camera)");
   render->add_option("--width", rr.width, "image width, pixels (default: the case's)");
   render->add_option("--height", rr.height, "image height, pixels (default: the case's)");
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "our results (out/<case>/response or hydro) against a reference (CSV of "
+      "docs/REFERENCE_FORMAT.md, or WAMIT .1/.3/.4): differences.csv and overlay plots, into "
+      "out/<case>/compare/");
+  add_case_args(compare, compare_args);
+  flexwave::CompareRequest cr;
+  compare->add_option("--reference", cr.reference, "reference file (.csv, or a WAMIT .1/.3/.4)")
+      ->required();
+  compare->add_option("--results", cr.results, "auto, hydro or response")->capture_default_str();
   CLI::App* check = app.add_subcommand(
       "check",
       "validate a case without solving: fluid mesh (normals, waterline, closure, quality, panels "
@@ -130,6 +141,7 @@ int main(int argc, char** argv) {
                   : hydrostatics->parsed() ? hydrostatics_args
                   : transfer->parsed()     ? transfer_args
                   : render->parsed()       ? render_args
+                  : compare->parsed()      ? compare_args
                                            : check_args;
     const flexwave::CaseSpec c = flexwave::load_case(a.case_path);
     flexwave::RunOptions opt;
@@ -141,6 +153,7 @@ int main(int argc, char** argv) {
     if (hydrostatics->parsed()) return flexwave::run_hydrostatics(c, text, opt);
     if (transfer->parsed()) return flexwave::run_transfer(c, text, opt);
     if (render->parsed()) return flexwave::run_render(c, rr, opt);
+    if (compare->parsed()) return flexwave::run_compare(c, cr, opt);
     return run->parsed() ? flexwave::run_all(c, text, opt) : flexwave::run_modes(c, text, opt);
   } catch (const flexwave::InputError& e) {
     std::fprintf(stderr, "flexwave: error: %s\n", e.what());

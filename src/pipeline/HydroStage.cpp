@@ -14,6 +14,7 @@
 #include "io/TableWriter.hpp"
 #include "pipeline/CaseModels.hpp"
 #include "pipeline/Format.hpp"
+#include "pipeline/HydroExport.hpp"
 #include "pipeline/ImagesStage.hpp"
 #include "solver/fluid/InteriorLid.hpp"
 #include "solver/fluid/PanelMesh.hpp"
@@ -376,12 +377,40 @@ int run_hydro(const CaseSpec& c, const std::string& toml_text, const RunOptions&
   write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << toml_text; });
   std::vector<double> periods;
   std::vector<Eigen::MatrixXcd> motions;
+  HydroDatabase db;  // the WAMIT and NetCDF files (pipeline/HydroExport.hpp)
   HydroStageOptions ho;
   ho.on_frequency = [&](const HydroFrequency& f) {
     periods.push_back(f.period);
     motions.push_back(*f.motion);
+    db.added_mass.push_back(f.fluid->added_mass);
+    db.damping.push_back(f.fluid->damping);
+    db.excitation_pressure.push_back(f.fluid->excitation_pressure);
+    db.excitation_haskind.push_back(f.fluid->excitation_haskind);
+    db.excitation_froude_krylov.push_back(f.fluid->excitation_froude_krylov);
+    db.motion.push_back(*f.motion);
   };
   const HydroOutcome h = run_hydro_stage(c, dir, log, ho);
+  {
+    const nlohmann::json& js = h.summary;
+    DisplacedVolume dv;
+    dv.volume = js["displaced_volume_m3"].get<double>();
+    dv.waterplane_area = js["waterplane_area_m2"].get<double>();
+    for (int i = 0; i < 3; ++i)
+      dv.centre_of_buoyancy(i) = js["centre_of_buoyancy_m"][static_cast<std::size_t>(i)];
+    Eigen::Vector3d cg;
+    for (int i = 0; i < 3; ++i) cg(i) = js["cg_m"][static_cast<std::size_t>(i)];
+    HydroDatabase full = database_of_case(c, dv, cg, 0);
+    full.added_mass = std::move(db.added_mass);
+    full.damping = std::move(db.damping);
+    full.excitation_pressure = std::move(db.excitation_pressure);
+    full.excitation_haskind = std::move(db.excitation_haskind);
+    full.excitation_froude_krylov = std::move(db.excitation_froude_krylov);
+    if (!c.headings_deg.empty()) full.motion = std::move(db.motion);
+    full.mass = h.mass;
+    full.restoring = h.restoring;
+    write_hydro_exports(std::move(full), dir / "hydro" / "wamit",
+                        dir / "hydro" / (c.name + ".nc"), {}, log, "hydro");
+  }
   const std::vector<std::filesystem::path> plots = write_rao_plots(c, periods, motions, dir, log);
   const nlohmann::json& s = h.summary;
 

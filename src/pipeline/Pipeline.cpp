@@ -11,6 +11,7 @@
 #include "io/CaseReader.hpp"
 #include "io/JsonWriter.hpp"
 #include "pipeline/DefaultCase.hpp"
+#include "pipeline/HydroExport.hpp"
 #include "pipeline/HydrostaticsStage.hpp"
 #include "pipeline/ImagesStage.hpp"
 #include "pipeline/ModesStage.hpp"
@@ -40,7 +41,8 @@ std::string case_text(const std::filesystem::path& path) {
 
 ResponseOutcome solve_response(const CaseSpec& c, const ModesOutcome& m,
                                const std::filesystem::path& dir, Log& log,
-                               const ResponseStageOptions& opt, nlohmann::json* hydrostatics) {
+                               const ResponseStageOptions& opt, nlohmann::json* hydrostatics,
+                               bool write_exports) {
   // The hydrostatic stiffness (flexible: stage 5; rigid: the classical matrix), then the
   // response on both paths.
   ResponseInput in;
@@ -68,7 +70,10 @@ ResponseOutcome solve_response(const CaseSpec& c, const ModesOutcome& m,
   for (Eigen::Index j = m.modes.rigid_modes; j < n && !z.empty(); ++j)
     zeta(j) = z.size() == 1 ? z[0] : z[static_cast<std::size_t>(j - m.modes.rigid_modes)];
   in.structural_damping = modal_structural_damping(in.mass, m.modes.omega, zeta);
-  return run_response_stage(c, m, in, dir, log, opt);
+  ResponseOutcome r = run_response_stage(c, m, in, dir, log, opt);
+  // WAMIT and NetCDF files (pipeline/HydroExport.hpp).
+  if (write_exports) write_response_exports(c, m, in, r, dir, log);
+  return r;
 }
 
 ResponseStageOptions response_options_for_images(const CaseSpec& c) {
@@ -96,7 +101,7 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
   std::vector<std::filesystem::path> field_files;
   std::optional<ResponseOutcome> r;
   if (run && !c.periods.empty()) {
-    r = solve_response(c, m, dir, log, response_options_for_images(c), &hydrostatics);
+    r = solve_response(c, m, dir, log, response_options_for_images(c), &hydrostatics, true);
     response = r->summary;
     field_files = r->field_files;
     plots =

@@ -31,10 +31,12 @@ int run_modes(const CaseSpec& c, const std::string& toml_text, const RunOptions&
 int run_all(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt);
 
 // The hydrostatic stiffness (flexible cases: the hydrostatics stage, whose summary goes to
-// *hydrostatics when given), the structural damping and the response stage, on modes m.
+// *hydrostatics when given), the structural damping and the response stage, on modes m; with
+// write_exports the WAMIT and NetCDF files of out_dir/response/ (pipeline/HydroExport.hpp).
 ResponseOutcome solve_response(const CaseSpec& c, const ModesOutcome& m,
                                const std::filesystem::path& dir, Log& log,
-                               const ResponseStageOptions& opt, nlohmann::json* hydrostatics);
+                               const ResponseStageOptions& opt, nlohmann::json* hydrostatics,
+                               bool write_exports = false);
 // The response options of `flexwave run`: the pressures the case's [render] images need, and the
 // VTU/PVD fields of [render] pressure_fields.
 ResponseStageOptions response_options_for_images(const CaseSpec& c);

@@ -219,6 +219,8 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
         r.fluid.added_mass = f.added_mass;
         r.fluid.damping = f.damping;
         r.fluid.excitation = f.excitation_pressure;
+        r.fluid.excitation_haskind = f.excitation_haskind;
+        r.fluid.excitation_froude_krylov = f.excitation_froude_krylov;
 
         // Every radiation (per unit mode velocity) and diffraction field as panel pressure
         // p = i omega rho phi, transferred in one solve.

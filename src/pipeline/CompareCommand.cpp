@@ -1,0 +1,353 @@
+#include "pipeline/CompareCommand.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <numbers>
+
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "io/ReferenceReader.hpp"
+#include "io/TableWriter.hpp"
+#include "render/Plot.hpp"
+
+namespace flexwave {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+
+// One of our curves: a quantity at one item, heading and path, against the period.
+struct Series {
+  std::vector<double> period;
+  std::vector<cd> value;  // our CSV units; real for added mass and damping
+};
+struct Key {
+  std::string quantity, item, heading, path;
+  auto operator<=>(const Key&) const = default;
+};
+
+std::string heading_key(double h) {
+  if (std::isnan(h)) return "";
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", h);
+  return b;
+}
+
+cd from_polar_lead(double abs, double phase_deg) {  // value(t) = abs cos(omega t + phase)
+  return std::polar(abs, -phase_deg * kPi / 180.0);
+}
+
+bool is_rotation(const std::string& item) {
+  return item == "4" || item == "5" || item == "6";
+}
+
+std::string unit_of(const std::string& q, const std::string& item) {
+  if (q == "added_mass" || q == "damping") {
+    const std::size_t d = item.find('-');
+    const int i = std::stoi(item.substr(0, d)), j = std::stoi(item.substr(d + 1));
+    if (i > 6 || j > 6) return "SI (generalized)";
+    const int r = (i >= 4) + (j >= 4);
+    if (q == "added_mass") return r == 0 ? "kg" : r == 1 ? "kg m" : "kg m^2";
+    return r == 0 ? "N s/m" : r == 1 ? "N s" : "N m s";
+  }
+  if (q == "excitation") return is_rotation(item) ? "N m/m" : "N/m";
+  if (q == "rao") return is_rotation(item) ? "deg/m" : "m/m";
+  if (q == "displacement") return "m/m";
+  return "Pa/m";
+}
+
+void add(std::map<Key, Series>& s, Key k, double period, cd v) {
+  Series& x = s[std::move(k)];
+  x.period.push_back(period);
+  x.value.push_back(v);
+}
+
+// Our tables of out/<case>/hydro/ (path "fluid") or out/<case>/response/ (paths fluid and
+// structure).
+std::map<Key, Series> read_ours(const std::filesystem::path& dir, bool response) {
+  std::map<Key, Series> s;
+  const auto path_of = [&](const CsvRows& t, std::size_t r) {
+    return response ? t.rows[r][static_cast<std::size_t>(t.require("path"))] : std::string("fluid");
+  };
+  {
+    const CsvRows t = read_csv_rows(dir / "coefficients.csv");
+    const int cp = t.require("period_s"), ci = t.require("i"), cj = t.require("j"),
+              ca = t.require("added_mass"), cb = t.require("damping");
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      const std::string item = t.rows[r][static_cast<std::size_t>(ci)] + "-" +
+                               t.rows[r][static_cast<std::size_t>(cj)];
+      const double per = t.number(r, cp);
+      add(s, {"added_mass", item, "", path_of(t, r)}, per, t.number(r, ca));
+      add(s, {"damping", item, "", path_of(t, r)}, per, t.number(r, cb));
+    }
+  }
+  {
+    const CsvRows t = read_csv_rows(dir / "excitation.csv");
+    const int cp = t.require("period_s"), ch = t.require("heading_deg"), cm = t.require("mode"),
+              cre = t.require("re"), cim = t.require("im"), cmeth = t.column("method");
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      if (cmeth >= 0 && t.rows[r][static_cast<std::size_t>(cmeth)] != "pressure") continue;
+      add(s,
+          {"excitation", t.rows[r][static_cast<std::size_t>(cm)], heading_key(t.number(r, ch)),
+           path_of(t, r)},
+          t.number(r, cp), cd(t.number(r, cre), t.number(r, cim)));
+    }
+  }
+  const auto polar_table = [&](const char* file, const char* quantity, bool point) {
+    if (!std::filesystem::exists(dir / file)) return;
+    const CsvRows t = read_csv_rows(dir / file);
+    const int cp = t.require("period_s"), ch = t.require("heading_deg"),
+              ca = t.require("abs"), cph = t.require("phase_deg");
+    const int cm = point ? t.require("point") : t.require("mode");
+    const int cc = point ? t.require("component") : -1;
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      std::string item = t.rows[r][static_cast<std::size_t>(cm)];
+      if (point) item += ":" + t.rows[r][static_cast<std::size_t>(cc)];
+      add(s, {quantity, item, heading_key(t.number(r, ch)), path_of(t, r)}, t.number(r, cp),
+          from_polar_lead(t.number(r, ca), t.number(r, cph)));
+    }
+  };
+  if (response) {
+    polar_table("normal_coordinates.csv", "rao", false);
+    polar_table("displacements.csv", "displacement", true);
+    polar_table("stresses.csv", "stress", true);
+  } else {
+    polar_table("rao.csv", "rao", false);
+  }
+  // Sort each series by omega (ascending) for the interpolation.
+  for (auto& [k, x] : s) {
+    std::vector<std::size_t> o(x.period.size());
+    for (std::size_t i = 0; i < o.size(); ++i) o[i] = i;
+    std::sort(o.begin(), o.end(), [&](auto a, auto b) { return x.period[a] > x.period[b]; });
+    Series y;
+    for (std::size_t i : o) {
+      y.period.push_back(x.period[i]);
+      y.value.push_back(x.value[i]);
+    }
+    x = std::move(y);
+  }
+  return s;
+}
+
+// Cubic Lagrange interpolation in omega through the (up to) four nearest periods; nullopt
+// outside the range of the series (1e-9 relative slack).
+std::optional<cd> interpolate(const Series& s, double period) {
+  const std::size_t n = s.period.size();
+  if (n == 0) return std::nullopt;
+  const double lo = s.period.back(), hi = s.period.front();
+  if (period < lo * (1 - 1e-9) || period > hi * (1 + 1e-9)) return std::nullopt;
+  const double w = 2 * kPi / period;
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](auto a, auto b) {
+    return std::abs(2 * kPi / s.period[a] - w) < std::abs(2 * kPi / s.period[b] - w);
+  });
+  idx.resize(std::min<std::size_t>(4, n));
+  cd v = 0.0;
+  for (std::size_t a : idx) {
+    double l = 1.0;
+    const double wa = 2 * kPi / s.period[a];
+    for (std::size_t b : idx)
+      if (b != a) l *= (w - 2 * kPi / s.period[b]) / (wa - 2 * kPi / s.period[b]);
+    v += l * s.value[a];
+  }
+  return v;
+}
+
+struct Group {
+  int points = 0;
+  double max_abs = 0, sum_abs = 0, max_rel = 0, sum_rel = 0, worst_period = 0;
+  int rel_points = 0;
+  std::vector<double> ref_t, ref_y;  // for the plot (magnitude or signed value)
+};
+
+}  // namespace
+
+void CompareRequest::validate() const {
+  if (reference.empty())
+    throw InputError("flexwave compare", "--reference PATH is required",
+                     "give a reference CSV (docs/REFERENCE_FORMAT.md) or a WAMIT .1/.3/.4 file");
+  if (results != "auto" && results != "hydro" && results != "response")
+    throw InputError("flexwave compare --results", "'" + results + "' is not a choice",
+                     "use auto, hydro or response");
+  if (max_plots < 0) throw InputError("flexwave compare --max-plots", "must not be negative");
+}
+
+int run_compare(const CaseSpec& c, const CompareRequest& req, const RunOptions& opt) {
+  req.validate();
+  Log log(opt.quiet);
+  const std::filesystem::path dir = output_directory(c, opt);
+  const bool have_response = std::filesystem::exists(dir / "response" / "coefficients.csv");
+  const bool have_hydro = std::filesystem::exists(dir / "hydro" / "coefficients.csv");
+  bool response = req.results == "response" || (req.results == "auto" && have_response);
+  if (req.results == "auto" && !have_response && !have_hydro)
+    throw InputError(dir.string(), "holds no results of case '" + c.name + "'",
+                     "run `flexwave hydro " + c.file.parent_path().string() + "` (rigid body) or "
+                     "`flexwave run " + c.file.parent_path().string() +
+                         "` first, with the same --out if you gave one");
+  if (response && !have_response)
+    throw InputError((dir / "response").string(), "holds no response results",
+                     "run `flexwave run " + c.file.parent_path().string() + "` first");
+  if (!response && !have_hydro)
+    throw InputError((dir / "hydro").string(), "holds no hydro results",
+                     "run `flexwave hydro " + c.file.parent_path().string() + "` first");
+  const std::filesystem::path src = dir / (response ? "response" : "hydro");
+  const std::map<Key, Series> ours = read_ours(src, response);
+
+  WamitReadOptions wo;
+  wo.water_density = c.water_density;
+  wo.gravity = c.gravity;
+  const ReferenceSet ref = read_reference(req.reference, wo);
+  log.info("compare", std::to_string(ref.values.size()) + " reference values from " +
+                          req.reference.string() + " against " + src.string());
+
+  const std::vector<std::string> paths =
+      response ? std::vector<std::string>{"fluid", "structure"} : std::vector<std::string>{"fluid"};
+  std::map<Key, Group> groups;
+  CsvTable values({"quantity", "mode", "heading_deg", "path", "period_s", "reference_abs",
+                   "reference_phase_deg", "ours_abs", "ours_phase_deg", "abs_difference",
+                   "relative_difference", "unit"});
+  int outside = 0, unmatched = 0;
+  for (const ReferenceValue& v : ref.values) {
+    const bool real = v.quantity == "added_mass" || v.quantity == "damping";
+    bool matched = false;
+    for (const std::string& p : paths) {
+      const Key k{v.quantity, v.item, heading_key(v.heading_deg), p};
+      const auto it = ours.find(k);
+      if (it == ours.end()) continue;
+      matched = true;
+      const std::optional<cd> o = interpolate(it->second, v.period);
+      if (!o) {
+        if (p == paths.front()) ++outside;
+        continue;
+      }
+      double diff, ref_mag;
+      if (real) {
+        diff = std::abs(o->real() - v.abs);
+        ref_mag = std::abs(v.abs);
+      } else if (!std::isnan(v.phase_deg)) {
+        diff = std::abs(*o - from_polar_lead(v.abs, v.phase_deg));
+        ref_mag = v.abs;
+      } else {
+        diff = std::abs(std::abs(*o) - v.abs);
+        ref_mag = v.abs;
+      }
+      Group& g = groups[k];
+      ++g.points;
+      g.max_abs = std::max(g.max_abs, diff);
+      g.sum_abs += diff;
+      double relative = std::numeric_limits<double>::quiet_NaN();
+      if (ref_mag > 0) {
+        relative = diff / ref_mag;
+        if (relative > g.max_rel) {
+          g.max_rel = relative;
+          g.worst_period = v.period;
+        }
+        g.sum_rel += relative;
+        ++g.rel_points;
+      }
+      if (p == paths.front()) {
+        g.ref_t.push_back(v.period);
+        g.ref_y.push_back(real ? v.abs : v.abs);
+      }
+      values.add_row({v.quantity, v.item, k.heading, p, v.period, v.abs,
+                      std::isnan(v.phase_deg) ? std::string() : CsvTable::Cell(v.phase_deg),
+                      real ? o->real() : std::abs(*o),
+                      real ? std::string() : CsvTable::Cell(-std::arg(*o) * 180.0 / kPi), diff,
+                      std::isnan(relative) ? std::string() : CsvTable::Cell(relative),
+                      unit_of(v.quantity, v.item)});
+    }
+    if (!matched) ++unmatched;
+  }
+  if (groups.empty())
+    throw InputError(req.reference.string(),
+                     "none of its values matches our results (" + std::to_string(unmatched) +
+                         " without a matching quantity, mode and heading, " +
+                         std::to_string(outside) + " outside our periods)",
+                     "check the modes, headings and periods against " + src.string());
+
+  const std::filesystem::path out = dir / "compare";
+  CsvTable table({"quantity", "mode", "heading_deg", "path", "points", "max_abs_difference",
+                  "mean_abs_difference", "max_relative", "mean_relative", "worst_period_s",
+                  "unit"});
+  for (const auto& [k, g] : groups)
+    table.add_row({k.quantity, k.item, k.heading, k.path, static_cast<long long>(g.points),
+                   g.max_abs, g.sum_abs / g.points, g.max_rel,
+                   g.rel_points ? g.sum_rel / g.rel_points : 0.0, g.worst_period,
+                   unit_of(k.quantity, k.item)});
+  table.write(out / "differences.csv");
+  values.write(out / "values.csv");
+
+  // Overlay plots: reference markers over our curves, per quantity, mode and heading.
+  int plots = 0;
+  for (const auto& [k, g] : groups) {
+    if (k.path != paths.front() || plots >= req.max_plots || g.ref_t.empty()) continue;
+    const bool real = k.quantity == "added_mass" || k.quantity == "damping";
+    PlotAxes ax;
+    ax.x_label = "wave period T (s)";
+    ax.y_label = (real ? k.quantity + " " + k.item : "|" + k.quantity + " " + k.item + "|") +
+                 " (" + unit_of(k.quantity, k.item) + ")";
+    for (std::size_t p = 0; p < paths.size(); ++p) {
+      const auto it = ours.find({k.quantity, k.item, k.heading, paths[p]});
+      if (it == ours.end()) continue;
+      PlotSeries s;
+      s.label = "flexwave, " + paths[p] + " path";
+      s.style = p == 0 ? LineStyle::solid : LineStyle::dashed;
+      s.color = static_cast<int>(p);
+      for (std::size_t i = it->second.period.size(); i-- > 0;) {
+        s.x.push_back(it->second.period[i]);
+        s.y.push_back(real ? it->second.value[i].real() : std::abs(it->second.value[i]));
+      }
+      ax.series.push_back(std::move(s));
+    }
+    PlotSeries r;
+    r.label = "reference (" + ref.source + ")";
+    r.markers = true;
+    r.style = LineStyle::dotted;
+    r.color = 2;
+    std::vector<std::size_t> o(g.ref_t.size());
+    for (std::size_t i = 0; i < o.size(); ++i) o[i] = i;
+    std::sort(o.begin(), o.end(), [&](auto a, auto b) { return g.ref_t[a] < g.ref_t[b]; });
+    for (std::size_t i : o) {
+      r.x.push_back(g.ref_t[i]);
+      r.y.push_back(g.ref_y[i]);
+    }
+    ax.series.push_back(std::move(r));
+    PlotOptions po;
+    po.title = c.name + ": " + k.quantity + " " + k.item +
+               (k.heading.empty() ? "" : ", heading " + k.heading + " deg") + " against " +
+               ref.source;
+    char cap[160];
+    std::snprintf(cap, sizeof cap, "max difference %.3g %% of the reference (%d points)",
+                  100 * g.max_rel, g.points);
+    po.caption = cap;
+    std::string name = k.quantity + "_" + k.item + (k.heading.empty() ? "" : "_h" + k.heading);
+    for (char& ch : name)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
+    const std::filesystem::path base = out / "plots" / name;
+    write_plot_png({ax}, po, base.string() + ".png");
+    write_plot_svg({ax}, po, base.string() + ".svg");
+    ++plots;
+  }
+
+  std::printf("\n== flexwave compare: %s against %s (%s results)\n", c.name.c_str(),
+              ref.source.c_str(), response ? "response" : "hydro");
+  for (const auto& [k, g] : groups)
+    std::printf("   %-12s %-6s %-8s %-9s %3d points: max %.4g %%, mean %.4g %% (max |d| %.4g %s)\n",
+                k.quantity.c_str(), k.item.c_str(),
+                k.heading.empty() ? "" : (k.heading + " deg").c_str(), k.path.c_str(), g.points,
+                100 * g.max_rel, g.rel_points ? 100 * g.sum_rel / g.rel_points : 0.0, g.max_abs,
+                unit_of(k.quantity, k.item).c_str());
+  if (outside > 0)
+    std::printf("   %d reference values outside our periods (skipped)\n", outside);
+  if (unmatched > 0)
+    std::printf("   %d reference values with no matching result (skipped)\n", unmatched);
+  std::printf("   %d plots; table %s\n", plots, (out / "differences.csv").string().c_str());
+  return 0;
+}
+
+}  // namespace flexwave
