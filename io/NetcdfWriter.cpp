@@ -84,8 +84,9 @@ void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path,
   const std::size_t nf = db.periods.size(), nh = db.headings_deg.size();
   const bool waves = nh > 0;
   if (waves && (db.excitation_pressure.empty() || db.excitation_froude_krylov.empty()))
-    throw InputError(path.string(), "the database has headings but no pressure or Froude-Krylov "
-                                    "exciting forces (Capytaine's layout needs both)");
+    throw InputError(path.string(),
+                     "the database has headings but no pressure or Froude-Krylov "
+                     "exciting forces (Capytaine's layout needs both)");
   std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
   const std::filesystem::path tmp = path.string() + ".tmp";
 

@@ -38,8 +38,9 @@ std::vector<NumericRow> numeric_rows(const std::filesystem::path& path, std::siz
     if (header && !tp::parse_double(t[0], first)) continue;
     header = false;
     if (t.size() < min_fields)
-      throw InputError(r.where(), "has " + std::to_string(t.size()) + " fields, expected " +
-                                      std::to_string(min_fields) + " or more",
+      throw InputError(r.where(),
+                       "has " + std::to_string(t.size()) + " fields, expected " +
+                           std::to_string(min_fields) + " or more",
                        "check that the file is complete (a WAMIT numeric file)");
     NumericRow row;
     row.line = r.line_number();
@@ -72,8 +73,9 @@ double length_power(double l, int power) { return std::pow(l, power); }
 
 void require_unit_length(const WamitReadOptions& o, int i, const std::filesystem::path& p) {
   if (i >= 6 && o.length_scale != 1.0)
-    throw InputError(p.string(), "generalized modes with ULEN = " +
-                                     std::to_string(o.length_scale) + " cannot be dimensionalised",
+    throw InputError(p.string(),
+                     "generalized modes with ULEN = " + std::to_string(o.length_scale) +
+                         " cannot be dimensionalised",
                      "use files written with ULEN = 1");
 }
 
@@ -105,9 +107,9 @@ void read_forces(const std::filesystem::path& p, HydroDatabase& db, const WamitR
     // WAMIT's phasor (e^{+i omega t}) from Re, Im (or modulus and phase) and back to ours.
     std::complex<double> w = r.v.size() >= 7 ? std::complex<double>(r.v[5], r.v[6])
                                              : std::polar(r.v[3], r.v[4] * kPi / 180.0);
-    const double scale = motion ? 1.0 / length_power(o.length_scale, rot(i) ? 1 : 0)
-                                : o.water_density * o.gravity *
-                                      length_power(o.length_scale, rot(i) ? 3 : 2);
+    const double scale =
+        motion ? 1.0 / length_power(o.length_scale, rot(i) ? 1 : 0)
+               : o.water_density * o.gravity * length_power(o.length_scale, rot(i) ? 3 : 2);
     entries.push_back({k, h, i, std::conj(w) * scale});
   }
   (void)db;
@@ -230,6 +232,20 @@ HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptio
   db.excitation_pressure = pressure;
   db.motion = motion;
 
+  // XBODY from the .out, when there is one: the point the rigid modes refer to (BEMIO's CG).
+  if (std::ifstream out(with_ext(stem, ".out")); out) {
+    std::string line;
+    while (std::getline(out, line)) {
+      if (line.find("XBODY =") == std::string::npos) continue;
+      const std::vector<std::string> t = tp::split_ws(line);
+      double x = 0, y = 0, z = 0;
+      if (t.size() >= 9 && tp::parse_double(t[2], x) && tp::parse_double(t[5], y) &&
+          tp::parse_double(t[8], z))
+        db.reference_point = {x, y, z};
+      break;
+    }
+  }
+
   // .hst
   db.restoring = zero();
   db.mass = zero();
@@ -242,8 +258,8 @@ HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptio
                          "mode " + std::to_string(std::max(i, j) + 1) + " beyond the " +
                              std::to_string(n) + " modes of the .1 file");
       require_unit_length(o, std::max(i, j), ph);
-      db.restoring(i, j) = r.v[2] * rho * o.gravity *
-                           length_power(l, 2 + (rot(i) ? 1 : 0) + (rot(j) ? 1 : 0));
+      db.restoring(i, j) =
+          r.v[2] * rho * o.gravity * length_power(l, 2 + (rot(i) ? 1 : 0) + (rot(j) ? 1 : 0));
     }
   }
   return db;
@@ -327,8 +343,7 @@ ReferenceSet read_reference_csv(const std::filesystem::path& path, double gravit
   const int c_q = t.require("quantity");
   int c_item = t.column("mode");
   if (c_item < 0) c_item = t.column("point");
-  if (c_item < 0)
-    throw InputError(path.string() + ":1", "has no 'mode' (or 'point') column");
+  if (c_item < 0) throw InputError(path.string() + ":1", "has no 'mode' (or 'point') column");
   const int c_abs = t.require("abs");
   const int c_phase = t.column("phase_deg"), c_heading = t.column("heading_deg");
   static const std::set<std::string> known = {"added_mass", "damping",      "excitation",
@@ -357,10 +372,9 @@ ReferenceSet read_reference_csv(const std::filesystem::path& path, double gravit
                          "give the signed value in 'abs'");
       const std::size_t dash = v.item.find('-');
       long long i = 0, j = 0;
-      const bool ok = dash == std::string::npos
-                          ? tp::parse_integer(v.item, i) && (j = i) > 0
-                          : tp::parse_integer(v.item.substr(0, dash), i) &&
-                                tp::parse_integer(v.item.substr(dash + 1), j);
+      const bool ok = dash == std::string::npos ? tp::parse_integer(v.item, i) && (j = i) > 0
+                                                : tp::parse_integer(v.item.substr(0, dash), i) &&
+                                                      tp::parse_integer(v.item.substr(dash + 1), j);
       if (!ok || i < 1 || j < 1)
         throw InputError(where, "mode '" + v.item + "' is not a mode or a pair i-j");
       v.item = std::to_string(i) + "-" + std::to_string(j);
@@ -372,8 +386,7 @@ ReferenceSet read_reference_csv(const std::filesystem::path& path, double gravit
       if (v.abs < 0.0) throw InputError(where, "abs must not be negative for " + v.quantity);
       long long i = 0;
       const bool point = v.quantity == "displacement" || v.quantity == "stress";
-      if (point ? v.item.find(':') == std::string::npos
-                : !tp::parse_integer(v.item, i) || i < 1)
+      if (point ? v.item.find(':') == std::string::npos : !tp::parse_integer(v.item, i) || i < 1)
         throw InputError(where, point ? "'" + v.item + "' is not <point>:<component>"
                                       : "mode '" + v.item + "' is not a mode number");
     }
@@ -401,8 +414,8 @@ ReferenceSet reference_from_database(const HydroDatabase& db, const std::string&
       const std::string item = std::to_string(i + 1) + "-" + std::to_string(j + 1);
       for (std::size_t k = 0; k < db.periods.size(); ++k) {
         if (pa > 1e-6 * largest)
-          out.values.push_back({db.periods[k], kNaN, "added_mass", item, db.added_mass[k](i, j),
-                                kNaN, 0});
+          out.values.push_back(
+              {db.periods[k], kNaN, "added_mass", item, db.added_mass[k](i, j), kNaN, 0});
         if (pb > 1e-6 * largest_b)
           out.values.push_back(
               {db.periods[k], kNaN, "damping", item, db.damping[k](i, j), kNaN, 0});
@@ -429,11 +442,6 @@ ReferenceSet reference_from_database(const HydroDatabase& db, const std::string&
          "excitation", false);
   forces(db.motion, "rao", true);
   return out;
-}
-
-ReferenceSet read_reference(const std::filesystem::path& path, const WamitReadOptions& opt) {
-  if (lower(path.extension().string()) == ".csv") return read_reference_csv(path, opt.gravity);
-  return reference_from_database(read_wamit(path, opt), path.filename().string());
 }
 
 }  // namespace flexwave

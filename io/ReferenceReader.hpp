@@ -23,7 +23,8 @@ struct WamitReadOptions {
 // without its extension (path may name any of them, or the .out). The first column is the period
 // unless <stem>.cfg says IPEROUT=2 (omega). Rows PER = -1 / 0 of .1 give A(0) / A(inf). Phases
 // are conjugated back to e^{-i omega t} and the WAMIT nondimensionalisation undone. Modes and
-// periods missing from a file are zero. Throws InputError naming file and line.
+// periods missing from a file are zero. reference_point = XBODY of <stem>.out when that exists
+// (the rigid modes are about it), else the origin. Throws InputError naming file and line.
 HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptions& opt = {});
 
 // One row of a reference table, in the units of our CSV tables (docs/REFERENCE_FORMAT.md):
@@ -53,16 +54,13 @@ ReferenceSet read_reference_csv(const std::filesystem::path& path, double gravit
 // are not negligible), exciting forces (.3, else .2) and RAOs of every mode and heading.
 ReferenceSet reference_from_database(const HydroDatabase& db, const std::string& source);
 
-// Reads a reference: .csv as the CSV format, anything else as WAMIT files (opt: rho, g).
-ReferenceSet read_reference(const std::filesystem::path& path, const WamitReadOptions& opt);
-
 // A CSV file as text cells by header name (our result tables): '#' lines skipped, RFC 4180
 // quotes honoured.
 struct CsvRows {
   std::filesystem::path file;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
-  std::vector<int> lines;  // the file line of each row
+  std::vector<int> lines;                     // the file line of each row
   int column(const std::string& name) const;  // -1 if absent
   // Throws InputError naming the file if the column is missing.
   int require(const std::string& name) const;

@@ -64,9 +64,9 @@ void check_per_period(const std::vector<Eigen::MatrixXcd>& v, std::size_t np, in
                                                   " periods, expected " + std::to_string(np));
   for (const auto& m : v)
     if (m.rows() != n || m.cols() != nh || !m.allFinite())
-      throw InputError("hydrodynamic database",
-                       what + " must be " + std::to_string(n) + " x " + std::to_string(nh) +
-                           " and finite at every period");
+      throw InputError("hydrodynamic database", what + " must be " + std::to_string(n) + " x " +
+                                                    std::to_string(nh) +
+                                                    " and finite at every period");
 }
 
 }  // namespace
@@ -76,10 +76,12 @@ void HydroDatabase::validate() const {
   if (n < 6)
     throw InputError("hydrodynamic database",
                      "has " + std::to_string(n) + " modes; the six rigid modes come first");
-  if (body_name.empty() || body_name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOP"
-                                                       "QRSTUVWXYZ0123456789_-") != std::string::npos)
-    throw InputError("hydrodynamic database", "body name '" + body_name + "' is not a plain name",
-                     "use letters, digits, '_' and '-' (BEMIO splits the .gdf name at '.' and ' ')");
+  if (body_name.empty() ||
+      body_name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOP"
+                                  "QRSTUVWXYZ0123456789_-") != std::string::npos)
+    throw InputError(
+        "hydrodynamic database", "body name '" + body_name + "' is not a plain name",
+        "use letters, digits, '_' and '-' (BEMIO splits the .gdf name at '.' and ' ')");
   if (!(water_density > 0.0) || !(gravity > 0.0))
     throw InputError("hydrodynamic database", "water density and gravity must be positive");
   if (periods.size() < 2)
@@ -87,8 +89,8 @@ void HydroDatabase::validate() const {
                      "BEMRosetta needs at least two periods to tell periods from frequencies");
   for (std::size_t k = 0; k < periods.size(); ++k) {
     if (!(periods[k] > 0.0) || !std::isfinite(periods[k]))
-      throw InputError("hydrodynamic database", "period " + std::to_string(periods[k]) +
-                                                    " s is not positive and finite");
+      throw InputError("hydrodynamic database",
+                       "period " + std::to_string(periods[k]) + " s is not positive and finite");
     for (std::size_t l = 0; l < k; ++l)
       if (periods[l] == periods[k])
         throw InputError("hydrodynamic database",
@@ -231,9 +233,8 @@ std::string wamit_out_text(const HydroDatabase& db) {
     os << "\n";
   }
   if (db.generalized_modes() > 0)
-    os << "\n Generalized modes: " << db.generalized_modes()
-       << " (NEWMDS in " << db.body_name << ".cfg; mass, damping, stiffness in " << db.body_name
-       << ".mmx)\n";
+    os << "\n Generalized modes: " << db.generalized_modes() << " (NEWMDS in " << db.body_name
+       << ".cfg; mass, damping, stiffness in " << db.body_name << ".mmx)\n";
   os << "\n\n " << rule << "\n";
   os << "                            Output from  WAMIT\n";
   os << " " << rule << "\n";

@@ -10,7 +10,8 @@
 //   <name>.cfg   IPERIN/IPEROUT = 1 (the first column is the period) and NEWMDS (generalized modes)
 //
 // Conventions of the files (the data struct is in SI and our own conventions):
-//  * ULEN = 1: nondimensional values are Abar = A / rho, Bbar = B / (rho omega), Xbar = X / (rho g),
+//  * ULEN = 1: nondimensional values are Abar = A / rho, Bbar = B / (rho omega), Xbar = X / (rho
+//  g),
 //    Cbar = C / (rho g), RAOs unchanged (m/m, rad/m). With L = 1 the powers of L of FORMATS.md drop
 //    out, which is why generalized modes (BEMRosetta picks L powers by mode number) stay right.
 //    .mmx and the .out mass matrix are dimensional (kg, N s/m, N/m; as the .out of a WAMIT run
@@ -38,8 +39,8 @@
 namespace flexwave {
 
 // A hydrodynamic database of one body: what the WAMIT and NetCDF writers write and the
-// reference readers read. SI units, phasors of e^{-i omega t} per m of wave amplitude. Modes 1-6 are
-// the rigid modes surge..yaw about `reference_point` (the CG), modes 7.. generalized modes.
+// reference readers read. SI units, phasors of e^{-i omega t} per m of wave amplitude. Modes 1-6
+// are the rigid modes surge..yaw about `reference_point` (the CG), modes 7.. generalized modes.
 struct HydroDatabase {
   std::string body_name = "body";  // file stem and the .gdf name in .out: letters, digits, _ and -
   std::string description;         // one line for the file headers
@@ -57,8 +58,8 @@ struct HydroDatabase {
   std::vector<double> periods;          // s, > 0, any order (the writers sort)
   std::vector<double> headings_deg;     // deg
 
-  std::vector<Eigen::MatrixXd> added_mass, damping;  // per period, n x n (kg, N s/m, ...)
-  std::optional<Eigen::MatrixXd> added_mass_zero_frequency;      // A(omega = 0), if known
+  std::vector<Eigen::MatrixXd> added_mass, damping;          // per period, n x n (kg, N s/m, ...)
+  std::optional<Eigen::MatrixXd> added_mass_zero_frequency;  // A(omega = 0), if known
   std::optional<Eigen::MatrixXd> added_mass_infinite_frequency;  // A(omega = inf), if known
   // Per period, n x n_headings (N/m, N m/m, generalized force per m); empty = not available.
   std::vector<Eigen::MatrixXcd> excitation_haskind, excitation_pressure;

@@ -252,6 +252,28 @@ add_test(NAME e2e.compare_hulme_periods_table
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_compare.cmake)
 set_tests_properties(e2e.compare_hulme_periods_table PROPERTIES LABELS "e2e;hydro;formats"
   DEPENDS e2e.compare_hulme_periods)
+# A WAMIT reference: the hemisphere's own WAMIT files (about the CG, XBODY read from the .out and
+# moved back to the origin) against its CSV tables (about the origin) agree to their printed
+# digits, rigid-mode terms that the move changes included (A15, B15, the pitch exciting moment,
+# the surge and pitch RAOs). A55 and B55 agree to 1e-5 only: about the hemisphere's centre they are
+# nearly zero (normals through the centre), the difference of CG-based terms 10^5 larger.
+add_test(NAME e2e.hydro_hemisphere_self
+  COMMAND flexwave hydro ${CMAKE_SOURCE_DIR}/cases/hemisphere --quiet
+          --out ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere-self)
+set_tests_properties(e2e.hydro_hemisphere_self PROPERTIES LABELS "e2e;hydro;formats" TIMEOUT 300)
+add_test(NAME e2e.compare_hemisphere_own_wamit
+  COMMAND flexwave compare ${CMAKE_SOURCE_DIR}/cases/hemisphere
+          --reference ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere-self/hydro/wamit/hemisphere.3
+          --out ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere-self)
+set_tests_properties(e2e.compare_hemisphere_own_wamit PROPERTIES LABELS "e2e;hydro;formats"
+  DEPENDS e2e.hydro_hemisphere_self PASS_REGULAR_EXPRESSION "rigid modes moved to the origin")
+add_test(NAME e2e.compare_hemisphere_own_wamit_table
+  COMMAND ${CMAKE_COMMAND}
+          -DFILE=${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere-self/compare/differences.csv
+          "-DROWS=added_mass:3-3:1e-6;added_mass:1-5:1e-6;damping:1-5:1e-6;excitation:5:1e-6:0;rao:1:1e-6:0;rao:5:1e-6:0"
+          -DMIN_POINTS=13 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_compare.cmake)
+set_tests_properties(e2e.compare_hemisphere_own_wamit_table PROPERTIES LABELS "e2e;hydro;formats"
+  DEPENDS e2e.compare_hemisphere_own_wamit)
 # Without results: a clear error naming the command to run.
 add_test(NAME e2e.compare_without_results
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:flexwave>

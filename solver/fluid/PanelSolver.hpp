@@ -87,13 +87,14 @@ struct FrequencyResult {
   Eigen::MatrixXd added_mass, damping;   // n_modes x n_modes (kg, N s/m and the like)
   Eigen::MatrixXcd excitation_pressure;  // n_modes x n_headings, per m of wave amplitude
   Eigen::MatrixXcd excitation_haskind;   // same, by the Haskind relation
-  Eigen::MatrixXcd excitation_froude_krylov;  // the incident-wave part of excitation_pressure
   double reciprocal_condition = 0.0;     // of the influence matrix
   // Mixed-precision LU: the most refinement sweeps a class's solve took, and the number of classes
   // that fell back to the double factorisation (0 and 0 with mixed_precision_lu off).
   int refinement_sweeps = 0;
   int double_factorisations = 0;
   double seconds_assembly = 0.0, seconds_factorisation = 0.0, seconds_solution = 0.0;
+  // The incident-wave (Froude-Krylov) part of excitation_pressure.
+  Eigen::MatrixXcd excitation_froude_krylov;
 };
 
 class PanelSolver {

@@ -1,6 +1,7 @@
 #include "pipeline/CompareCommand.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "core/Log.hpp"
 #include "io/ReferenceReader.hpp"
 #include "io/TableWriter.hpp"
+#include "pipeline/HydroExport.hpp"
 #include "render/Plot.hpp"
 
 namespace flexwave {
@@ -41,9 +43,7 @@ cd from_polar_lead(double abs, double phase_deg) {  // value(t) = abs cos(omega 
   return std::polar(abs, -phase_deg * kPi / 180.0);
 }
 
-bool is_rotation(const std::string& item) {
-  return item == "4" || item == "5" || item == "6";
-}
+bool is_rotation(const std::string& item) { return item == "4" || item == "5" || item == "6"; }
 
 std::string unit_of(const std::string& q, const std::string& item) {
   if (q == "added_mass" || q == "damping") {
@@ -78,8 +78,8 @@ std::map<Key, Series> read_ours(const std::filesystem::path& dir, bool response)
     const int cp = t.require("period_s"), ci = t.require("i"), cj = t.require("j"),
               ca = t.require("added_mass"), cb = t.require("damping");
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
-      const std::string item = t.rows[r][static_cast<std::size_t>(ci)] + "-" +
-                               t.rows[r][static_cast<std::size_t>(cj)];
+      const std::string item =
+          t.rows[r][static_cast<std::size_t>(ci)] + "-" + t.rows[r][static_cast<std::size_t>(cj)];
       const double per = t.number(r, cp);
       add(s, {"added_mass", item, "", path_of(t, r)}, per, t.number(r, ca));
       add(s, {"damping", item, "", path_of(t, r)}, per, t.number(r, cb));
@@ -100,8 +100,8 @@ std::map<Key, Series> read_ours(const std::filesystem::path& dir, bool response)
   const auto polar_table = [&](const char* file, const char* quantity, bool point) {
     if (!std::filesystem::exists(dir / file)) return;
     const CsvRows t = read_csv_rows(dir / file);
-    const int cp = t.require("period_s"), ch = t.require("heading_deg"),
-              ca = t.require("abs"), cph = t.require("phase_deg");
+    const int cp = t.require("period_s"), ch = t.require("heading_deg"), ca = t.require("abs"),
+              cph = t.require("phase_deg");
     const int cm = point ? t.require("point") : t.require("mode");
     const int cc = point ? t.require("component") : -1;
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -186,8 +186,10 @@ int run_compare(const CaseSpec& c, const CompareRequest& req, const RunOptions& 
   bool response = req.results == "response" || (req.results == "auto" && have_response);
   if (req.results == "auto" && !have_response && !have_hydro)
     throw InputError(dir.string(), "holds no results of case '" + c.name + "'",
-                     "run `flexwave hydro " + c.file.parent_path().string() + "` (rigid body) or "
-                     "`flexwave run " + c.file.parent_path().string() +
+                     "run `flexwave hydro " + c.file.parent_path().string() +
+                         "` (rigid body) or "
+                         "`flexwave run " +
+                         c.file.parent_path().string() +
                          "` first, with the same --out if you gave one");
   if (response && !have_response)
     throw InputError((dir / "response").string(), "holds no response results",
@@ -201,7 +203,24 @@ int run_compare(const CaseSpec& c, const CompareRequest& req, const RunOptions& 
   WamitReadOptions wo;
   wo.water_density = c.water_density;
   wo.gravity = c.gravity;
-  const ReferenceSet ref = read_reference(req.reference, wo);
+  ReferenceSet ref;
+  std::string ext = req.reference.extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == ".csv") {
+    ref = read_reference_csv(req.reference);
+  } else {
+    // WAMIT files: their rigid modes are about XBODY (our own files: the CG); ours about the
+    // origin.
+    HydroDatabase db = read_wamit(req.reference, wo);
+    if (db.reference_point.norm() > 0.0) {
+      log.info("compare", "WAMIT reference about XBODY (" + std::to_string(db.reference_point.x()) +
+                              ", " + std::to_string(db.reference_point.y()) + ", " +
+                              std::to_string(db.reference_point.z()) +
+                              ") m: rigid modes moved to the origin");
+      move_reference_point(db, Eigen::Vector3d::Zero());
+    }
+    ref = reference_from_database(db, req.reference.filename().string());
+  }
   log.info("compare", std::to_string(ref.values.size()) + " reference values from " +
                           req.reference.string() + " against " + src.string());
 
@@ -289,8 +308,8 @@ int run_compare(const CaseSpec& c, const CompareRequest& req, const RunOptions& 
     const bool real = k.quantity == "added_mass" || k.quantity == "damping";
     PlotAxes ax;
     ax.x_label = "wave period T (s)";
-    ax.y_label = (real ? k.quantity + " " + k.item : "|" + k.quantity + " " + k.item + "|") +
-                 " (" + unit_of(k.quantity, k.item) + ")";
+    ax.y_label = (real ? k.quantity + " " + k.item : "|" + k.quantity + " " + k.item + "|") + " (" +
+                 unit_of(k.quantity, k.item) + ")";
     for (std::size_t p = 0; p < paths.size(); ++p) {
       const auto it = ours.find({k.quantity, k.item, k.heading, paths[p]});
       if (it == ours.end()) continue;
@@ -342,8 +361,7 @@ int run_compare(const CaseSpec& c, const CompareRequest& req, const RunOptions& 
                 k.heading.empty() ? "" : (k.heading + " deg").c_str(), k.path.c_str(), g.points,
                 100 * g.max_rel, g.rel_points ? 100 * g.sum_rel / g.rel_points : 0.0, g.max_abs,
                 unit_of(k.quantity, k.item).c_str());
-  if (outside > 0)
-    std::printf("   %d reference values outside our periods (skipped)\n", outside);
+  if (outside > 0) std::printf("   %d reference values outside our periods (skipped)\n", outside);
   if (unmatched > 0)
     std::printf("   %d reference values with no matching result (skipped)\n", unmatched);
   std::printf("   %d plots; table %s\n", plots, (out / "differences.csv").string().c_str());

@@ -67,8 +67,9 @@ HydroExportFiles write_hydro_exports(HydroDatabase db, const std::filesystem::pa
                                      const std::string& stage) {
   HydroExportFiles out;
   if (db.periods.size() < 2) {
-    log.warning(stage, "one period only: no WAMIT or NetCDF files (BEMRosetta needs two periods "
-                       "or more to read the first column as periods)");
+    log.warning(stage,
+                "one period only: no WAMIT or NetCDF files (BEMRosetta needs two periods "
+                "or more to read the first column as periods)");
     return out;
   }
   move_reference_point(db, db.centre_of_gravity);
@@ -82,9 +83,9 @@ HydroExportFiles write_hydro_exports(HydroDatabase db, const std::filesystem::pa
     write_netcdf(db, rigid_nc_path, o);
     out.files.push_back(rigid_nc_path);
   }
-  log.info(stage, "WAMIT files (" + std::to_string(w.files.size()) + ") in " +
-                      wamit_dir.string() + ", NetCDF " + nc_path.string() + " (" +
-                      std::to_string(db.modes()) + " modes, rigid modes about the CG)");
+  log.info(stage, "WAMIT files (" + std::to_string(w.files.size()) + ") in " + wamit_dir.string() +
+                      ", NetCDF " + nc_path.string() + " (" + std::to_string(db.modes()) +
+                      " modes, rigid modes about the CG)");
   return out;
 }
 

@@ -1,5 +1,6 @@
-// The hydrodynamic database of a stage in the ecosystem's formats (docs FORMATS.md, docs/OUTPUTS.md):
-// WAMIT files (io/WamitWriter.hpp) and Capytaine-layout NetCDF (io/NetcdfWriter.hpp).
+// The hydrodynamic database of a stage in the ecosystem's formats (docs FORMATS.md,
+// docs/OUTPUTS.md): WAMIT files (io/WamitWriter.hpp) and Capytaine-layout NetCDF
+// (io/NetcdfWriter.hpp).
 //  * `flexwave hydro`: out/<case>/hydro/wamit/<case>.{out,1,2,3,4,hst,mmx,cfg} and
 //    out/<case>/hydro/<case>.nc, the six rigid modes;
 //  * `flexwave run`: out/<case>/response/wamit/<case>.* with the generalized modes (fluid path),

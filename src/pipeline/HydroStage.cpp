@@ -408,8 +408,8 @@ int run_hydro(const CaseSpec& c, const std::string& toml_text, const RunOptions&
     if (!c.headings_deg.empty()) full.motion = std::move(db.motion);
     full.mass = h.mass;
     full.restoring = h.restoring;
-    write_hydro_exports(std::move(full), dir / "hydro" / "wamit",
-                        dir / "hydro" / (c.name + ".nc"), {}, log, "hydro");
+    write_hydro_exports(std::move(full), dir / "hydro" / "wamit", dir / "hydro" / (c.name + ".nc"),
+                        {}, log, "hydro");
   }
   const std::vector<std::filesystem::path> plots = write_rao_plots(c, periods, motions, dir, log);
   const nlohmann::json& s = h.summary;

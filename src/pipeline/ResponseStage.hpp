@@ -47,7 +47,7 @@ struct PathResult {
   // Fluid path only (empty on the structural path): the Haskind exciting forces and the
   // incident-wave (Froude-Krylov) part of `excitation`, for the WAMIT and NetCDF files.
   Eigen::MatrixXcd excitation_haskind, excitation_froude_krylov;
-  Eigen::MatrixXcd response;            // n_modes x n_headings, q per m of wave amplitude
+  Eigen::MatrixXcd response;  // n_modes x n_headings, q per m of wave amplitude
   // At the case's output points (flexible cases), per m of wave amplitude:
   Eigen::MatrixXcd displacement;  // (3 n_points) x n_headings, ux uy uz (m/m)
   Eigen::MatrixXcd stress;        // (9 n_points) x n_headings, Pa/m (ModalRecovery.hpp rows)

@@ -1,7 +1,8 @@
 # Checks out/<case>/compare/differences.csv of `flexwave compare` (cmake -DFILE=...
-# -DROWS="quantity:mode:limit;..." -DMIN_POINTS=n -P check_compare.cmake): each named row of the
+# -DROWS="quantity:mode:limit[:heading];..." -DMIN_POINTS=n -P check_compare.cmake): each named row of the
 # fluid path exists, compares at least MIN_POINTS reference points, and its max_relative is below
 # its limit.
+cmake_policy(SET CMP0007 NEW)  # keep the empty heading field of A and B rows
 file(STRINGS "${FILE}" lines)
 list(GET lines 0 header)
 if(NOT header STREQUAL "quantity,mode,heading_deg,path,points,max_abs_difference,mean_abs_difference,max_relative,mean_relative,worst_period_s,unit")
@@ -12,11 +13,16 @@ foreach(spec ${ROWS})
   list(GET parts 0 quantity)
   list(GET parts 1 mode)
   list(GET parts 2 LIMIT)
-  set(row "${quantity} ${mode}")
-  set(prefix "${quantity},${mode}")
+  set(heading "")
+  list(LENGTH parts nparts)
+  if(nparts GREATER 3)
+    list(GET parts 3 heading)
+  endif()
+  set(row "${quantity} ${mode} ${heading}")
+  set(prefix "${quantity},${mode},${heading}")
   set(found FALSE)
   foreach(l ${lines})
-    string(FIND "${l}" "${prefix},,fluid," at)
+    string(FIND "${l}" "${prefix},fluid," at)
     if(at EQUAL 0)
       set(found TRUE)
       string(REPLACE "," ";" f "${l}")

@@ -47,7 +47,9 @@ flexwave::HydroDatabase sample(int n) {
 
 struct Nc {
   int id = -1;
-  explicit Nc(const std::filesystem::path& p) { EXPECT_EQ(nc_open(p.c_str(), NC_NOWRITE, &id), NC_NOERR); }
+  explicit Nc(const std::filesystem::path& p) {
+    EXPECT_EQ(nc_open(p.c_str(), NC_NOWRITE, &id), NC_NOERR);
+  }
   ~Nc() { nc_close(id); }
   std::size_t dim(const char* name) const {
     int d;
@@ -166,7 +168,8 @@ TEST(NetcdfWriter, CapytaineLayoutReadBackWithLibnetcdf) {
 
   // Values: added_mass[k][j][i] = A_ij; forces [part][k][h][i], not conjugated.
   const std::vector<double> a = f.doubles("added_mass"), b = f.doubles("radiation_damping");
-  const std::vector<double> ex = f.doubles("excitation_force"), fk = f.doubles("Froude_Krylov_force"),
+  const std::vector<double> ex = f.doubles("excitation_force"),
+                            fk = f.doubles("Froude_Krylov_force"),
                             dif = f.doubles("diffraction_force");
   const std::size_t nn = static_cast<std::size_t>(n), nh = 3;
   for (std::size_t k = 0; k < 3; ++k) {
@@ -178,9 +181,11 @@ TEST(NetcdfWriter, CapytaineLayoutReadBackWithLibnetcdf) {
       }
     for (std::size_t h = 0; h < nh; ++h)
       for (std::size_t i = 0; i < nn; ++i) {
-        const std::size_t re = ((0 * 3 + k) * nh + h) * nn + i, im = ((1 * 3 + k) * nh + h) * nn + i;
+        const std::size_t re = ((0 * 3 + k) * nh + h) * nn + i,
+                          im = ((1 * 3 + k) * nh + h) * nn + i;
         const cd x = db.excitation_pressure[src[k]](static_cast<int>(i), static_cast<int>(h));
-        const cd x_fk = db.excitation_froude_krylov[src[k]](static_cast<int>(i), static_cast<int>(h));
+        const cd x_fk =
+            db.excitation_froude_krylov[src[k]](static_cast<int>(i), static_cast<int>(h));
         EXPECT_EQ(cd(ex[re], ex[im]), x);
         EXPECT_EQ(cd(fk[re], fk[im]), x_fk);
         EXPECT_LT(std::abs(cd(dif[re] + fk[re], dif[im] + fk[im]) - x), 1e-9 * std::abs(x));

@@ -79,8 +79,9 @@ TEST(ReferenceReader, BadCsvIsAClearErrorNamingFileAndLine) {
   EXPECT_NE(err("-1,,3,added_mass,1,\n").find("must be positive"), std::string::npos);
   EXPECT_NE(err("10,,3,added_mass\n").find("has 4 fields"), std::string::npos);
   const auto p = write(dir, "nocol.csv", "heading_deg,mode,quantity,abs\n0,3,rao,1\n");
-  EXPECT_NE(flexwave::test::input_error_of([&] { flexwave::read_reference_csv(p); })
-                .find("neither a 'period_s' nor an 'omega_rad_s'"),
+  EXPECT_NE(flexwave::test::input_error_of([&] {
+              flexwave::read_reference_csv(p);
+            }).find("neither a 'period_s' nor an 'omega_rad_s'"),
             std::string::npos);
 }
 
@@ -119,7 +120,8 @@ TEST(ReferenceReader, WamitFilesWithHeaderAndOmegaColumn) {
   EXPECT_TRUE(found);
 
   write(dir, "t.1", "  10.0  3  3  2.0  0.5\n  9.0  3\n");
-  const std::string msg = flexwave::test::input_error_of([&] { flexwave::read_wamit(dir / "t.1"); });
+  const std::string msg =
+      flexwave::test::input_error_of([&] { flexwave::read_wamit(dir / "t.1"); });
   EXPECT_NE(msg.find("t.1:2"), std::string::npos) << msg;
   EXPECT_NE(msg.find("has 2 fields"), std::string::npos) << msg;
 }

@@ -157,7 +157,8 @@ Bemio read_bemio(const std::filesystem::path& out, const char* ex_marker, int n)
     }
     if (has(s, "Hydrostatic and gravitational")) {
       auto v = numbers(after_colon(raw[i + 1]));
-      for (int k = 0; k < 3; ++k) r.khs(2, 2 + k) = r.khs(2 + k, 2) = v[static_cast<std::size_t>(k)];
+      for (int k = 0; k < 3; ++k)
+        r.khs(2, 2 + k) = r.khs(2 + k, 2) = v[static_cast<std::size_t>(k)];
       v = numbers(after_colon(raw[i + 2]));
       for (int k = 0; k < 3; ++k) r.khs(3, 3 + k) = v[static_cast<std::size_t>(k)];
       r.khs(4, 3) = v[1];
@@ -351,10 +352,11 @@ Rosetta read_rosetta_out(const std::filesystem::path& out, int n) {
 }
 
 // BEMRosetta Load_1 / Load_Forces / Load_hst / Load_cfg: leading non-numeric lines skipped, first
-// column T when IPEROUT = 1 (or, without .cfg, when it decreases), PER < 0 = A(0), PER = 0 = A(inf).
+// column T when IPEROUT = 1 (or, without .cfg, when it decreases), PER < 0 = A(0), PER = 0 =
+// A(inf).
 struct RosettaNumeric {
   int iperout = 0;
-  std::vector<double> t;  // in file order
+  std::vector<double> t;                                                 // in file order
   std::map<std::tuple<double, int, int>, std::pair<double, double>> ab;  // (T, i, j) -> (A, B)
   std::map<std::pair<int, int>, double> a0, ainf, hst;
   std::map<std::tuple<double, double, int>, cd> f3;  // (T, beta, i) -> Re + i Im (cols 6, 7)
@@ -477,8 +479,7 @@ void check_rosetta(const HydroDatabase& db, const std::filesystem::path& dir) {
     for (std::size_t h = 0; h < db.headings_deg.size(); ++h)
       for (int i = 0; i < n; ++i) {
         const cd ours = db.excitation_pressure[src](i, static_cast<Eigen::Index>(h));
-        const cd back =
-            std::conj(r.ex.at({static_cast<int>(h), static_cast<int>(k), i})) * rho * g;
+        const cd back = std::conj(r.ex.at({static_cast<int>(h), static_cast<int>(k), i})) * rho * g;
         EXPECT_LT(std::abs(back - ours), 2e-6 * std::abs(ours));
       }
   }
@@ -569,6 +570,7 @@ TEST(WamitWriter, RoundTripThroughTheReferenceReader) {
       EXPECT_LT((r.motion[k] - db.motion[src]).norm(), 1e-9 * db.motion[src].norm());
     }
     EXPECT_LT((r.restoring - db.restoring).norm(), 1e-9 * db.restoring.norm());
+    EXPECT_LT((r.reference_point - db.reference_point).norm(), 1e-6);  // XBODY from the .out
     EXPECT_EQ(r.added_mass_zero_frequency.has_value(), n == 6);
     if (n == 6) {
       EXPECT_LT((*r.added_mass_zero_frequency - *db.added_mass_zero_frequency).norm(),
