@@ -93,6 +93,8 @@ struct FrequencyResult {
   int refinement_sweeps = 0;
   int double_factorisations = 0;
   double seconds_assembly = 0.0, seconds_factorisation = 0.0, seconds_solution = 0.0;
+  // The incident-wave (Froude-Krylov) part of excitation_pressure.
+  Eigen::MatrixXcd excitation_froude_krylov;
 };
 
 class PanelSolver {
