@@ -453,9 +453,9 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
   lu.reserve(static_cast<std::size_t>(ng));
   r.reciprocal_condition = 1.0;
   for (int c = 0; c < ng; ++c) {
-    lu.emplace_back(std::move(at[static_cast<std::size_t>(c)]), true,
-                    options_.mixed_precision_lu ? LuPrecision::mixed
-                                                : LuPrecision::double_precision);
+    lu.emplace_back(
+        std::move(at[static_cast<std::size_t>(c)]), true,
+        options_.mixed_precision_lu ? LuPrecision::mixed : LuPrecision::double_precision);
     r.reciprocal_condition = std::min(r.reciprocal_condition, lu.back().reciprocal_condition());
   }
   r.seconds_factorisation = seconds_since(t0);

@@ -142,12 +142,12 @@ struct CaseSpec {
   int reference_direction = 2;  // 0 x, 1 y, 2 z
   std::vector<OutputPoint> output_points;
   MeshSource fluid;
-  double fluid_panel_size = 0.0;     // m (generators)
-  bool fluid_lid = true;             // interior free-surface lid against irregular frequencies
-  int fluid_lid_rings = 0;           // rings of lid panels; 0 = from the waterline edge length
+  double fluid_panel_size = 0.0;         // m (generators)
+  bool fluid_lid = true;                 // interior free-surface lid against irregular frequencies
+  int fluid_lid_rings = 0;               // rings of lid panels; 0 = from the waterline edge length
   bool fluid_mixed_precision_lu = true;  // PanelOptions::mixed_precision_lu ([fluid] lu_precision)
-  std::vector<double> periods;       // s
-  std::vector<double> headings_deg;  // deg, 0 = towards +x, counter-clockwise
+  std::vector<double> periods;           // s
+  std::vector<double> headings_deg;      // deg, 0 = towards +x, counter-clockwise
   std::vector<PatchSpec> patches;
   SmoothingSpec smoothing;
   HydrostaticsSpec hydrostatics;
