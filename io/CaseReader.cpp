@@ -662,6 +662,10 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
     s.lambda = r.number("lambda", s.lambda, kNonNegative, "");
     s.method = r.string("method", s.method, {"LF-S", "GF-S", "GF-F", "pure"});
     s.smoothing_element_size = r.number("element_size", 0.0, kNonNegative, "m");
+    s.energy_patch_elements =
+        r.integer("energy_patch_elements", s.energy_patch_elements, 1, 100000);
+    s.transfer_rigid_modes =
+        r.string("rigid_modes", std::string("exact"), {"exact", "transferred"}) == "transferred";
     r.finish();
   }
   if (const toml::table* rs = top.table("response", false)) {

@@ -75,8 +75,11 @@ struct PressureTransferOptions {
   int panel_subdivision = 6;
   // structural_elements: about this many structural elements per energy patch at least (sets how
   // much coarser than the smoothing mesh the patch grid is; a structural mesh finer than the
-  // smoothing mesh by this factor keeps one patch per macroelement). >= 1.
-  int patch_elements = 9;
+  // smoothing mesh by this factor keeps one patch per macroelement). >= 1. 16: on the seed's
+  // 96-facet hemisphere, 9 (14 patches) or 4 (30) leave each patch's six work equalities
+  // incompatible (the worst generalized force stays 3.6 % / 3.3 % off at any lambda), 16 (4
+  // patches) 0.12 % (docs/VERIFICATION.md, "LF-S on curved bodies").
+  int patch_elements = 16;
   // GF-S/GF-F: modes whose constraint row is below this fraction of the largest are dropped (no
   // wetted normal displacement), and the Schur complement is solved in the least-squares sense
   // with this relative rank threshold.

@@ -75,6 +75,11 @@ struct SmoothingSpec {
   double lambda = 1000.0;               // LF-S penalty (dimensionless)
   std::string method = "LF-S";          // LF-S, GF-S, GF-F, pure
   double smoothing_element_size = 0.0;  // m; 0 = from the meshes (4:1 pressure, 1:1 displacement)
+  // The rigid modes on the fluid panels: set exactly from the panel geometry (the default), or
+  // transferred from the structural nodes by the same smoothing as the flexible modes (the seed's
+  // section 4.4 check of the displacement transfer).
+  bool transfer_rigid_modes = false;
+  int energy_patch_elements = 16;  // LF-S: structural elements per energy patch, at least
 };
 
 // [hydrostatics]: the hydrostatic stiffness of a flexible structure (docs/HYDROSTATICS.md).

@@ -582,7 +582,9 @@ std::string effective_settings(const CaseSpec& c) {
     << "\ndisplacement_beta = " << num(m.displacement_beta)
     << "\npressure_alpha = " << num(m.pressure_alpha)
     << "\npressure_beta = " << num(m.pressure_beta)
-    << "\nelement_size = " << num(m.smoothing_element_size) << "   # 0 = from the meshes\n\n";
+    << "\nelement_size = " << num(m.smoothing_element_size) << "   # 0 = from the meshes"
+    << "\nenergy_patch_elements = " << m.energy_patch_elements
+    << "\nrigid_modes = " << quoted(m.transfer_rigid_modes ? "transferred" : "exact") << "\n\n";
   const HydrostaticsSpec& h = c.hydrostatics;
   const std::vector<std::string> wet = wetted_sets(c);
   s << "[hydrostatics]\nformulation = " << quoted(h.formulation) << "\n"
@@ -723,6 +725,8 @@ displacement_beta = 1e-7
 pressure_alpha = 1.0
 pressure_beta = 0.0
 element_size = 0.0            # m, 0 = from the meshes
+energy_patch_elements = 16    # LF-S: structural elements per energy patch, at least
+rigid_modes = "exact"         # rigid modes on the panels: exact, or transferred like the others
 
 [hydrostatics]
 formulation = "complete"      # complete, newman, price_wu, riggs

@@ -84,8 +84,9 @@ TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log&
   const SmoothingSpec& sp = c.smoothing;
 
   // Modes: structure -> fluid, one smoothing element per wetted structural element (1:1). The
-  // rigid modes are known exactly at the panels and are set there; the transfer's error on them
-  // is kept as a check of the transfer. A rigid case needs no transfer at all.
+  // rigid modes are known exactly at the panels and are set there, unless [smoothing] rigid_modes
+  // = "transferred" (the seed's section 4.4 check); the transfer's error on them is kept as a
+  // check of the transfer. A rigid case with exact rigid modes needs no transfer at all.
   const int np = t.fluid.element_count(), nm = static_cast<int>(m.modes.shapes.cols());
   const int nr = std::min(m.modes.rigid_modes, nm);
   const Eigen::MatrixX3d targets = fluid_transfer_points(t.fluid);
@@ -102,7 +103,8 @@ TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log&
   t.node_modes = Eigen::MatrixXd::Zero(3 * nn, nm);
   double h_modes = 0, max_target_distance = 0;
   std::string mode_text = "rigid modes only: set exactly at the panels";
-  if (nm > nr) {
+  const bool transfer = nm > nr || (sp.transfer_rigid_modes && nm > 0);
+  if (transfer) {
     h_modes =
         sp.smoothing_element_size > 0
             ? sp.smoothing_element_size
@@ -125,14 +127,15 @@ TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log&
     for (int p = 0; p < np; ++p) {
       const Eigen::Vector3d u = rigid_value(j, t.fluid.element_centroid(p));
       const Eigen::Vector3d n = t.fluid.element_normal(p);
-      if (nm > nr) {
+      if (transfer) {
         big = std::max(big, std::abs(u.dot(n)));
         err = std::max(err, std::abs(u.dot(n) - n.dot(t.centroid_modes.block<3, 1>(3 * p, j))));
       }
-      t.centroid_modes.block<3, 1>(3 * p, j) = u;
+      if (!sp.transfer_rigid_modes) t.centroid_modes.block<3, 1>(3 * p, j) = u;
     }
-    for (int q = 0; q < nn; ++q)
-      t.node_modes.block<3, 1>(3 * q, j) = rigid_value(j, t.fluid.nodes.row(q).transpose());
+    if (!sp.transfer_rigid_modes)
+      for (int q = 0; q < nn; ++q)
+        t.node_modes.block<3, 1>(3 * q, j) = rigid_value(j, t.fluid.nodes.row(q).transpose());
     t.rigid_normal_error(j) = big > 0 ? err / big : 0.0;
   }
   t.mode_normals.resize(np, nm);
@@ -142,12 +145,14 @@ TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log&
       t.mode_normals(p, j) = n.dot(t.centroid_modes.block<3, 1>(3 * p, j));
   }
   const double seconds_modes = watch.seconds();
-  log.info(stage,
-           "modes to the fluid mesh: " + mode_text +
-               (nm > nr ? "; the rigid modes' psi.n by the transfer within " +
-                              fmt("%.2e", nr ? t.rigid_normal_error.maxCoeff() : 0.0) + " of exact"
-                        : std::string()) +
-               " (" + fmt("%.2f", seconds_modes) + " s)");
+  log.info(stage, "modes to the fluid mesh: " + mode_text +
+                      (transfer && nr > 0
+                           ? "; the rigid modes' psi.n by the transfer within " +
+                                 fmt("%.2e", t.rigid_normal_error.maxCoeff()) + " of exact" +
+                                 (sp.transfer_rigid_modes ? " (transferred ones used)"
+                                                          : " (exact ones used)")
+                           : std::string()) +
+                      " (" + fmt("%.2f", seconds_modes) + " s)");
 
   t.summary = {
       {"structural_source_nodes", ns},
@@ -155,6 +160,7 @@ TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log&
       {"fluid_panels", np},
       {"mode_smoothing_element_size_m", h_modes},
       {"rigid_mode_normal_error_of_the_transfer", detail::json_array(t.rigid_normal_error)},
+      {"rigid_modes_on_the_panels", sp.transfer_rigid_modes ? "transferred" : "exact"},
       {"max_fluid_point_distance_m", max_target_distance},
       {"seconds", {{"modes", seconds_modes}}}};
   return t;
@@ -171,6 +177,7 @@ void add_pressure_transfer(const CaseSpec& c, const ModesOutcome& m, TransferSet
   po.smoothing.alpha = sp.pressure_alpha;
   po.smoothing.beta = sp.pressure_beta;
   po.lambda = sp.lambda;
+  po.patch_elements = sp.energy_patch_elements;
   const double h_pressure = smoothing_size_for_ratio(domain, t.fluid.element_count(), 4.0);
   // Mesh nodes come first among the FE nodes (then the quadrilaterals' centres).
   StructuralSurface st{s, t.wetted_elements,

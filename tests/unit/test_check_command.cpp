@@ -248,6 +248,8 @@ TEST(PrintDefaults, TemplateIsTheDefaultBarge) {
                           "displacement_beta",
                           "pressure_alpha",
                           "pressure_beta",
+                          "rigid_modes",
+                          "energy_patch_elements",
                           "formulation",
                           "wetted_sets",
                           "face_offset",

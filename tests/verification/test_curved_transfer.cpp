@@ -1,9 +1,9 @@
 // Pressure transfer on the seed's curved rigid bodies (Huang 2004 ch. 4; issue 5): the
-// hemisphere (432 panels -> 60 faceted structural elements) and the half-cylinder, as the transfer
-// stage builds them (cases/hemisphere, cases/halfcylinder: modes, mode transfer, the case's
-// [smoothing] settings). For every radiation field (one per rigid mode) and the diffraction field
-// of every heading at a short and a long period, the structural generalized forces against the
-// fluid-mesh ones, per method:
+// hemisphere (432 panels -> the seed's 96 faceted structural elements) and the half-cylinder, as
+// the transfer stage builds them (cases/hemisphere, cases/halfcylinder: modes, mode transfer, the
+// case's [smoothing] settings). For every radiation field (one per rigid mode) and the diffraction
+// field of every heading at a short and a long period, the structural generalized forces against
+// the fluid-mesh ones, per method:
 //   error = max_i |F_s,i - F_f,i| / max_i |F_f,i|,
 // the rotations (modes 4-6, about the origin) taken per unit displacement at L, the body's
 // largest half-extent, so that forces and moments are compared in the same unit. Fields that do
@@ -13,7 +13,7 @@
 // and its facet normals differ from the panels'). GF-S matches every generalized force exactly,
 // by forcing the whole field to cancel the faceted mesh's spurious roll/pitch moments about the
 // centre and the axis (seed 4.3.2.4 and 4.3.3.6): its pressures depart from the smooth field by
-// 48 % and 99 % RMS. Numbers in docs/VERIFICATION.md ("LF-S on curved bodies"). Label
+// 37 % and 99 % RMS. Numbers in docs/VERIFICATION.md ("LF-S on curved bodies"). Label
 // verification; 4 s and 8 s.
 #include <gtest/gtest.h>
 
@@ -114,9 +114,9 @@ void expect_lfs_best(const CurvedResult& r) {
   EXPECT_GT(r.gf_f.worst, 2 * r.lf_s.worst);
   EXPECT_LT(r.gf_s.worst, 1e-8);  // exact by construction...
   // ...by a field far from the smooth one (GF-F, which ties the energy on the fluid mesh only,
-  // stays close to it). LF-S departs as far: it cancels the same spurious moments, patch by
-  // patch (docs/VERIFICATION.md); printed, not bounded.
-  EXPECT_GT(r.gf_s.pressure_departure, 10 * r.gf_f.pressure_departure);
+  // stays within 5 % RMS of it). LF-S departs as far: it cancels the same spurious moments,
+  // patch by patch (docs/VERIFICATION.md); printed, not bounded.
+  EXPECT_LT(r.gf_f.pressure_departure, 0.05);
   EXPECT_GT(r.gf_s.pressure_departure, 0.2);
 }
 
