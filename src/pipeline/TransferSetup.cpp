@@ -121,23 +121,33 @@ TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log&
     mode_text = std::to_string(ns) + " structural nodes -> " + std::to_string(np) + " panels; " +
                 modes.summary().text();
   }
+  // The transfer's error on the rigid modes, in the unit of a translation: rotations (about the
+  // origin) per unit displacement at L, the fluid mesh's largest half-extent, and every mode
+  // relative to the largest exact |psi . n| of them all (a mode whose exact psi . n vanishes, yaw
+  // of a sphere, is not compared with its own round-off).
+  const double half_extent = std::max(
+      1e-12,
+      0.5 * (t.fluid.nodes.colwise().maxCoeff() - t.fluid.nodes.colwise().minCoeff()).maxCoeff());
   t.rigid_normal_error = Eigen::VectorXd::Zero(nr);
+  double big = 0;
   for (int j = 0; j < nr; ++j) {
-    double err = 0, big = 0;
+    const double scale = j < 3 ? 1.0 : 1.0 / half_extent;
     for (int p = 0; p < np; ++p) {
       const Eigen::Vector3d u = rigid_value(j, t.fluid.element_centroid(p));
       const Eigen::Vector3d n = t.fluid.element_normal(p);
       if (transfer) {
-        big = std::max(big, std::abs(u.dot(n)));
-        err = std::max(err, std::abs(u.dot(n) - n.dot(t.centroid_modes.block<3, 1>(3 * p, j))));
+        big = std::max(big, scale * std::abs(u.dot(n)));
+        t.rigid_normal_error(j) =
+            std::max(t.rigid_normal_error(j),
+                     scale * std::abs(u.dot(n) - n.dot(t.centroid_modes.block<3, 1>(3 * p, j))));
       }
       if (!sp.transfer_rigid_modes) t.centroid_modes.block<3, 1>(3 * p, j) = u;
     }
     if (!sp.transfer_rigid_modes)
       for (int q = 0; q < nn; ++q)
         t.node_modes.block<3, 1>(3 * q, j) = rigid_value(j, t.fluid.nodes.row(q).transpose());
-    t.rigid_normal_error(j) = big > 0 ? err / big : 0.0;
   }
+  if (big > 0) t.rigid_normal_error /= big;
   t.mode_normals.resize(np, nm);
   for (int p = 0; p < np; ++p) {
     const Eigen::Vector3d n = t.fluid.element_normal(p);

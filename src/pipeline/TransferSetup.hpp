@@ -30,8 +30,10 @@ struct TransferSetup {
   Eigen::MatrixXd node_modes;
   // psi_j . n at the centroids, n out of the body (PanelSolver's mode_normals): n_panels x n_modes.
   Eigen::MatrixXd mode_normals;
-  // The rigid modes' transfer error: max |transferred - exact| psi . n over the panels, relative
-  // to the largest exact value, per rigid mode (6 entries; empty for no rigid modes).
+  // The rigid modes' transfer error: max |transferred - exact| psi . n over the panels, per rigid
+  // mode (6 entries; empty for no rigid modes), rotations per unit displacement at the fluid
+  // mesh's half-extent, relative to the largest exact value of all six so scaled; zero when the
+  // modes were not transferred (a rigid case with [smoothing] rigid_modes = "exact").
   Eigen::VectorXd rigid_normal_error;
   std::unique_ptr<PressureTransfer> pressure;
   nlohmann::json summary;

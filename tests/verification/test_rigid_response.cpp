@@ -106,6 +106,12 @@ double transferred_mode_difference(const std::string& name, bool mixed_precision
   const flexwave::ResponseOutcome e = rigid_outcome(name, false, mixed_precision_lu);
   const flexwave::ResponseOutcome t = rigid_outcome(name, true, mixed_precision_lu);
   EXPECT_EQ(t.summary["transfer"]["rigid_modes_on_the_panels"], "transferred");
+  // psi . n of the transferred modes on the panels: the translations (constants) reproduced to
+  // round-off, the rotations within 1 % (per unit displacement at the half-extent).
+  const auto& err = t.summary["transfer"]["rigid_mode_normal_error_of_the_transfer"];
+  EXPECT_EQ(err.size(), 6u);
+  for (std::size_t j = 0; j < err.size(); ++j)
+    EXPECT_LT(err[j].get<double>(), j < 3 ? 1e-6 : 1e-2) << name << " mode " << j + 1;
   EXPECT_EQ(e.frequencies.size(), t.frequencies.size());
   const auto& f0 = e.frequencies.front().fluid.response;
   const int nm = static_cast<int>(f0.rows()), nh = static_cast<int>(f0.cols());
