@@ -664,6 +664,8 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
     s.smoothing_element_size = r.number("element_size", 0.0, kNonNegative, "m");
     s.energy_patch_elements =
         r.integer("energy_patch_elements", s.energy_patch_elements, 1, 100000);
+    s.energy_rank_tolerance = r.number("energy_rank_tolerance", s.energy_rank_tolerance,
+                                       Range{0.0, 1.0, false, true}, "");
     s.transfer_rigid_modes =
         r.string("rigid_modes", std::string("exact"), {"exact", "transferred"}) == "transferred";
     r.finish();

@@ -1,5 +1,6 @@
 #include "transfer/PressureTransfer.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <algorithm>
@@ -326,6 +327,8 @@ void PressureTransferOptions::validate() const {
     throw InputError("pressure transfer options", "panel_subdivision must lie in 1..64");
   if (patch_elements < 1)
     throw InputError("pressure transfer options", "patch_elements must be >= 1");
+  if (!(patch_rank_tolerance >= 0 && patch_rank_tolerance < 1))
+    throw InputError("pressure transfer options", "patch_rank_tolerance must lie in [0, 1)");
   if (!(projection_tolerance >= 0))
     throw InputError("pressure transfer options", "projection_tolerance must be >= 0");
 }
@@ -336,7 +339,9 @@ std::string PressureTransferSummary::text() const {
     << " structural nodes (" << gauss_points << " Gauss points), " << modes << " modes";
   if (method == PressureMethod::gf_s || method == PressureMethod::gf_f)
     s << ", " << constrained_modes << " constrained (rank " << constraint_rank << ")";
-  if (method == PressureMethod::lf_s) s << ", " << energy_patches << " energy patches";
+  if (method == PressureMethod::lf_s)
+    s << ", " << energy_patches << " energy patches (" << energy_directions_dropped
+      << " nearly dependent work directions dropped)";
   s << ", " << factorisations << " factorisation, max distance off the patches " << max_distance
     << " m, set up in " << seconds << " s; " << smoothing.text();
   return s.str();
@@ -512,17 +517,57 @@ PressureTransfer::PressureTransfer(SmoothingMesh mesh, FluidPanels fluid,
     summary_.energy_patches = ne;
     const Eigen::VectorXd sg = gamma.cwiseSqrt();
     // P (ne nm x ng): sqrt(gamma_i) w_g z_i(g), so W^e = P_e p(gauss); Q likewise for the panels.
+    // Each patch's nm rows are first rotated onto the eigenvectors of the Gram matrix of its
+    // scaled work functions, G^e_ik = sum_g w_g zt_i(g) zt_k(g) with zt_i = sqrt(gamma_i) z_i, and
+    // the directions whose RMS is below patch_rank_tolerance of the patch's strongest are
+    // dropped: combinations of modes that (nearly) do not move the patch's surface normally
+    // (the barge's bending modes over one patch of its bottom are almost a plane, so they and
+    // heave, roll and pitch are nearly dependent there) cannot take up the patch's small work
+    // mismatch without a large local distortion of the field. The rotation alone changes
+    // nothing (the penalty is a sum of squares per patch).
+    std::vector<std::vector<int>> patch_gauss(static_cast<std::size_t>(ne));
+    for (int g = 0; g < ng; ++g)
+      patch_gauss[static_cast<std::size_t>(ep.gauss_patch[static_cast<std::size_t>(g)])].push_back(
+          g);
+    std::vector<Eigen::MatrixXd> basis(static_cast<std::size_t>(ne));
+    const double rank_tol2 = options_.patch_rank_tolerance * options_.patch_rank_tolerance;
+    int dropped = 0;
+    for (int e = 0; e < ne; ++e) {
+      Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(nm, nm);
+      for (int g : patch_gauss[static_cast<std::size_t>(e)]) {
+        const double w = gp[static_cast<std::size_t>(g)].weight;
+        if (!(w > 0)) continue;
+        const Eigen::VectorXd z = sg.cwiseProduct(lt_psi.row(g).transpose());
+        gram.noalias() += z * z.transpose() / w;
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(gram);
+      const Eigen::VectorXd lam = es.eigenvalues();
+      const double top = lam.size() ? lam.maxCoeff() : 0.0;
+      std::vector<int> keep;
+      for (int k = 0; k < nm; ++k)
+        if (top > 0 && lam(k) > rank_tol2 * top) keep.push_back(k);
+      dropped += nm - static_cast<int>(keep.size());
+      Eigen::MatrixXd& b = basis[static_cast<std::size_t>(e)];
+      b.resize(nm, static_cast<Eigen::Index>(keep.size()));
+      for (std::size_t k = 0; k < keep.size(); ++k)
+        b.col(static_cast<Eigen::Index>(k)) = es.eigenvectors().col(keep[k]);
+    }
+    summary_.energy_directions_dropped = dropped;
     std::vector<Eigen::Triplet<double>> tp, tq;
     for (int g = 0; g < ng; ++g) {
       const int e = ep.gauss_patch[static_cast<std::size_t>(g)];
-      for (int i = 0; i < nm; ++i)
-        if (lt_psi(g, i) != 0) tp.emplace_back(e * nm + i, g, sg(i) * lt_psi(g, i));
+      const Eigen::MatrixXd& b = basis[static_cast<std::size_t>(e)];
+      const Eigen::VectorXd c = b.transpose() * sg.cwiseProduct(lt_psi.row(g).transpose());
+      for (int k = 0; k < c.size(); ++k)
+        if (c(k) != 0) tp.emplace_back(e * nm + k, g, c(k));
     }
-    for (const PanelShare& s : ep.panel_shares)
-      for (int i = 0; i < nm; ++i)
-        if (fluid_weights_(i, s.panel) != 0)
-          tq.emplace_back(s.patch * nm + i, s.panel,
-                          sg(i) * s.fraction * fluid_weights_(i, s.panel));
+    for (const PanelShare& s : ep.panel_shares) {
+      const Eigen::MatrixXd& b = basis[static_cast<std::size_t>(s.patch)];
+      const Eigen::VectorXd c =
+          b.transpose() * (s.fraction * sg.cwiseProduct(fluid_weights_.col(s.panel)));
+      for (int k = 0; k < c.size(); ++k)
+        if (c(k) != 0) tq.emplace_back(s.patch * nm + k, s.panel, c(k));
+    }
     Eigen::SparseMatrix<double> pm(ne * nm, ng), q(ne * nm, np);
     pm.setFromTriplets(tp.begin(), tp.end());
     q.setFromTriplets(tq.begin(), tq.end());

@@ -80,6 +80,13 @@ struct PressureTransferOptions {
   // incompatible (the worst generalized force stays 3.6 % / 3.3 % off at any lambda), 16 (4
   // patches) 0.12 % (docs/VERIFICATION.md, "LF-S on curved bodies").
   int patch_elements = 16;
+  // LF-S: per energy patch, combinations of the modes whose normal displacement over the patch
+  // has an RMS below this fraction of the strongest combination's (after the gamma scaling) get
+  // no equality (see PressureTransfer.cpp). 0 keeps every one (the seed's LF-S). [0, 1). On the
+  // barge, 3e-2 with 200-element patches keeps the structural field within 4-7 % RMS of the
+  // smooth one (0 and the case's patches: 97 %) at a fluid-vs-structural path difference of
+  // 0.78 % (0.20 %): docs/VERIFICATION.md, "The LF-S pressure field on the barge".
+  double patch_rank_tolerance = 0.0;
   // GF-S/GF-F: modes whose constraint row is below this fraction of the largest are dropped (no
   // wetted normal displacement), and the Schur complement is solved in the least-squares sense
   // with this relative rank threshold.
@@ -119,11 +126,12 @@ struct PressureTransferSummary {
   int panels = 0, structural_nodes = 0, gauss_points = 0, modes = 0;
   int constrained_modes = 0;  // GF: modes kept in the KKT system, and the rank used
   int constraint_rank = 0;
-  std::vector<double> gamma;  // LF-S scaling per mode
-  int energy_patches = 0;     // LF-S
-  int factorisations = 0;     // of K (always 1 per transfer)
-  double max_distance = 0;    // m, of any located point off its patch
-  double seconds = 0;         // set-up
+  std::vector<double> gamma;          // LF-S scaling per mode
+  int energy_patches = 0;             // LF-S
+  int energy_directions_dropped = 0;  // LF-S: of energy_patches x modes (patch_rank_tolerance)
+  int factorisations = 0;             // of K (always 1 per transfer)
+  double max_distance = 0;            // m, of any located point off its patch
+  double seconds = 0;                 // set-up
   std::string text() const;
 };
 

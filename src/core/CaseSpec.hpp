@@ -79,7 +79,8 @@ struct SmoothingSpec {
   // transferred from the structural nodes by the same smoothing as the flexible modes (the seed's
   // section 4.4 check of the displacement transfer).
   bool transfer_rigid_modes = false;
-  int energy_patch_elements = 16;  // LF-S: structural elements per energy patch, at least
+  int energy_patch_elements = 16;      // LF-S: structural elements per energy patch, at least
+  double energy_rank_tolerance = 0.0;  // LF-S: PressureTransferOptions::patch_rank_tolerance
 };
 
 // [hydrostatics]: the hydrostatic stiffness of a flexible structure (docs/HYDROSTATICS.md).

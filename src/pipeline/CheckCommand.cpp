@@ -584,6 +584,7 @@ std::string effective_settings(const CaseSpec& c) {
     << "\npressure_beta = " << num(m.pressure_beta)
     << "\nelement_size = " << num(m.smoothing_element_size) << "   # 0 = from the meshes"
     << "\nenergy_patch_elements = " << m.energy_patch_elements
+    << "\nenergy_rank_tolerance = " << num(m.energy_rank_tolerance)
     << "\nrigid_modes = " << quoted(m.transfer_rigid_modes ? "transferred" : "exact") << "\n\n";
   const HydrostaticsSpec& h = c.hydrostatics;
   const std::vector<std::string> wet = wetted_sets(c);
@@ -726,6 +727,7 @@ pressure_alpha = 1.0
 pressure_beta = 0.0
 element_size = 0.0            # m, 0 = from the meshes
 energy_patch_elements = 16    # LF-S: structural elements per energy patch, at least
+energy_rank_tolerance = 0.0   # LF-S: drop nearly dependent work directions per patch, [0, 1)
 rigid_modes = "exact"         # rigid modes on the panels: exact, or transferred like the others
 
 [hydrostatics]

@@ -188,6 +188,7 @@ void add_pressure_transfer(const CaseSpec& c, const ModesOutcome& m, TransferSet
   po.smoothing.beta = sp.pressure_beta;
   po.lambda = sp.lambda;
   po.patch_elements = sp.energy_patch_elements;
+  po.patch_rank_tolerance = sp.energy_rank_tolerance;
   const double h_pressure = smoothing_size_for_ratio(domain, t.fluid.element_count(), 4.0);
   // Mesh nodes come first among the FE nodes (then the quadrilaterals' centres).
   StructuralSurface st{s, t.wetted_elements,

@@ -250,6 +250,7 @@ TEST(PrintDefaults, TemplateIsTheDefaultBarge) {
                           "pressure_beta",
                           "rigid_modes",
                           "energy_patch_elements",
+                          "energy_rank_tolerance",
                           "formulation",
                           "wetted_sets",
                           "face_offset",

@@ -188,6 +188,52 @@ TEST(PressureTransfer, VirtualWorkGfsExactLfsShrinksWithLambda) {
   EXPECT_LT(previous, 1e-8);
 }
 
+// Modes that are nearly dependent over one energy patch (a bending-like cos(pi x / 10) beside
+// heave, pitch and roll on 1.25 m patches of the 10 m plate: its departure from a plane there is
+// about 1 % of its size): with every work equality kept, a large lambda makes the field take up
+// the patches' small midpoint-rule mismatch along those nearly dependent directions, a large
+// local distortion; patch_rank_tolerance drops them (PressureTransferOptions) and the field stays
+// close to the exact one while the generalized forces stay within the panels' own error.
+TEST(PressureTransfer, NearlyDependentModesDroppedPerPatch) {
+  const Plate plate;
+  const auto modes = [](const Eigen::MatrixX3d& x) {
+    Eigen::MatrixXd t = Eigen::MatrixXd::Zero(3 * x.rows(), 4);
+    for (Eigen::Index q = 0; q < x.rows(); ++q) {
+      for (int i = 0; i < 3; ++i) t(3 * q + 2, i) = plate_w(i, x(q, 0), x(q, 1));
+      t(3 * q + 2, 3) = std::cos(3.14159265358979323846 * x(q, 0) / 10.0);
+    }
+    return t;
+  };
+  const Eigen::MatrixXcd p = wavy(centroids(plate.fluid)).cast<std::complex<double>>();
+  const Eigen::VectorXd exact = wavy(plate.structure.nodes);
+  double error[2] = {0, 0}, force[2] = {0, 0};
+  int dropped[2] = {0, 0};
+  const double tolerance[2] = {0.0, 3e-2};
+  for (int k = 0; k < 2; ++k) {
+    PressureTransferOptions o;
+    o.method = PressureMethod::lf_s;
+    o.lambda = 1e6;
+    o.patch_rank_tolerance = tolerance[k];
+    const PressureTransfer tr(SmoothingMesh(plate.domain, {{10, 6}}),
+                              fluid_panels(plate.fluid, modes(centroids(plate.fluid))),
+                              {plate.structure, {}, modes(plate.structure.nodes)}, o);
+    const PressureTransferResult r = tr.apply(p);
+    error[k] =
+        (r.node_pressure.col(0).real() - exact).cwiseAbs().maxCoeff() / exact.cwiseAbs().maxCoeff();
+    force[k] = r.work_mismatch(0);
+    dropped[k] = tr.summary().energy_directions_dropped;
+    std::printf(
+        "plate, 4 modes, LF-S lambda 1e6, rank tolerance %.0e: %d of %d directions dropped, max "
+        "nodal error %.2e, work mismatch %.2e\n",
+        tolerance[k], dropped[k], 4 * tr.summary().energy_patches, error[k], force[k]);
+  }
+  EXPECT_EQ(dropped[0], 0);
+  EXPECT_GT(dropped[1], 0);
+  EXPECT_LT(error[1], 0.5 * error[0]);
+  EXPECT_LT(error[1], 5e-2);
+  EXPECT_LT(force[1], 1e-3);  // pure smoothing: 1.3e-2 (the panels' midpoint-rule error)
+}
+
 TEST(PressureTransfer, HydrostaticForceOnTheBox) {
   const BoxGeometry g;
   const SurfaceMesh fluid = generate_box_surface(g, 11.25);     // 192 panels
