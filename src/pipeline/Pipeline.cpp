@@ -154,6 +154,12 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
         100 * d["normal_coordinates"]["worst_relative"].get<double>(),
         100 * d["displacements"]["worst_relative"].get<double>(),
         100 * d["stresses"]["worst_relative"].get<double>());
+    const auto& u = d["at_unit_displacement"];
+    std::printf(
+        "   fluid vs structural path at unit displacement (rotations at %.4g m): A %.3f %%, B "
+        "%.3f %%, exciting forces %.3f %%\n",
+        u["rotation_arm_m"].get<double>(), 100 * u["added_mass"].get<double>(),
+        100 * u["damping"].get<double>(), 100 * u["excitation"].get<double>());
     for (const auto& w : response["wet_frequencies"])
       if (w["dry_hz"].get<double>() > 0)
         std::printf("   mode %2d wet %.4f Hz (dry %.4f Hz) %s\n", w["mode"].get<int>(),

@@ -479,6 +479,36 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
         b_diff = std::max(b_diff, std::abs(r.structure.damping(i, j) - r.fluid.damping(i, j)) / sb);
       }
   }
+  // The same comparison in the unit of a translation: the rotations (rigid modes 4-6, about the
+  // origin) per unit displacement at L, the wetted fluid mesh's largest half-extent, every entry
+  // relative to the period's largest diagonal entry (A, B) or to the largest force of the period
+  // and heading (F). Moments that vanish on the exact body (about a sphere's centre, a cylinder's
+  // axis) then count at their size, not against their own discretisation residue.
+  const double half_extent = std::max(
+      1e-12, 0.5 * (setup.fluid.nodes.colwise().maxCoeff() - setup.fluid.nodes.colwise().minCoeff())
+                       .maxCoeff());
+  double a_unit = 0, b_unit = 0, f_unit = 0;
+  {
+    Eigen::VectorXd sc = Eigen::VectorXd::Ones(nm);
+    for (int i = 3; i < std::min(nr, 6); ++i) sc(i) = 1.0 / half_extent;
+    const auto worst = [&](const Eigen::MatrixXd& fl, const Eigen::MatrixXd& st) {
+      const Eigen::MatrixXd a = sc.asDiagonal() * fl * sc.asDiagonal();
+      const Eigen::MatrixXd b = sc.asDiagonal() * st * sc.asDiagonal();
+      const double d = a.diagonal().cwiseAbs().maxCoeff();
+      return d > 0 ? (b - a).cwiseAbs().maxCoeff() / d : 0.0;
+    };
+    for (const auto& r : out.frequencies) {
+      if (!r.solved) continue;
+      a_unit = std::max(a_unit, worst(r.fluid.added_mass, r.structure.added_mass));
+      b_unit = std::max(b_unit, worst(r.fluid.damping, r.structure.damping));
+      const Eigen::MatrixXcd fa = sc.asDiagonal() * r.fluid.excitation;
+      const Eigen::MatrixXcd fb = sc.asDiagonal() * r.structure.excitation;
+      for (int h = 0; h < fa.cols(); ++h) {
+        const double d = fa.col(h).cwiseAbs().maxCoeff();
+        if (d > 0) f_unit = std::max(f_unit, (fb.col(h) - fa.col(h)).cwiseAbs().maxCoeff() / d);
+      }
+    }
+  }
   nlohmann::json& s = out.summary;
   s["periods"] = static_cast<int>(c.periods.size());
   s["headings_deg"] = c.headings_deg;
@@ -524,6 +554,15 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
       {"added_mass_over_diagonal", a_diff},
       {"damping_over_diagonal", b_diff},
       {"energy_mismatch_of_the_transfer", work},
+      {"at_unit_displacement",
+       {{"rotation_arm_m", half_extent},
+        {"added_mass", a_unit},
+        {"damping", b_unit},
+        {"excitation", f_unit},
+        {"definition",
+         "max over the periods (and headings) of max_ij |structural - fluid| / the largest "
+         "diagonal entry of the fluid path (A, B) or its largest force (F), with the rigid "
+         "rotations per unit displacement at rotation_arm_m"}}},
       {"definition",
        "max |structural - fluid| / |fluid| over the periods where |fluid| > 5 % of the series' "
        "peak, series (one quantity, one heading) below 1e-6 of the largest peak skipped; A and B "
@@ -549,7 +588,10 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
                       " % (mode " + std::to_string(dq.index) + ", T = " + fmt("%.4g", dq.period) +
                       " s, heading " + fmt("%.4g", dq.heading_deg) + " deg), exciting forces " +
                       fmt("%.3f", 100 * dx.worst) + " %, A " + fmt("%.3f", 100 * a_diff) +
-                      " %, B " + fmt("%.3f", 100 * b_diff) + " % of the diagonal");
+                      " %, B " + fmt("%.3f", 100 * b_diff) +
+                      " % of the diagonal; at unit displacement (rotations at " +
+                      fmt("%.4g", half_extent) + " m): A " + fmt("%.3f", 100 * a_unit) + " %, B " +
+                      fmt("%.3f", 100 * b_unit) + " %, F " + fmt("%.3f", 100 * f_unit) + " %");
   return out;
 }
 

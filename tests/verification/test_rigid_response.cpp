@@ -87,10 +87,19 @@ CoefficientDifference coefficient_difference(const flexwave::ResponseOutcome& r,
   return d;
 }
 
-void expect_coefficients_within_two_percent(const std::string& name, double half_extent) {
-  const CoefficientDifference d = coefficient_difference(rigid_outcome(name), half_extent);
+// The summary's `path_difference.at_unit_displacement` (rotations at the fluid mesh's half-extent,
+// 45 m on all three bodies) must be this computation's, done here again independently.
+void expect_coefficients_within_two_percent(const std::string& name) {
+  const flexwave::ResponseOutcome r = rigid_outcome(name);
+  const auto& u = r.summary["path_difference"]["at_unit_displacement"];
+  const double arm = u["rotation_arm_m"].get<double>();
+  EXPECT_NEAR(arm, 45.0, 0.5);
+  const CoefficientDifference d = coefficient_difference(r, arm);
   std::printf("%s: structural vs fluid path, A %.3f %%, B %.3f %%, F %.3f %% (rotations at %g m)\n",
-              name.c_str(), 100 * d.added_mass, 100 * d.damping, 100 * d.excitation, half_extent);
+              name.c_str(), 100 * d.added_mass, 100 * d.damping, 100 * d.excitation, arm);
+  EXPECT_NEAR(u["added_mass"].get<double>(), d.added_mass, 1e-12);
+  EXPECT_NEAR(u["damping"].get<double>(), d.damping, 1e-12);
+  EXPECT_NEAR(u["excitation"].get<double>(), d.excitation, 1e-12);
   EXPECT_LT(d.added_mass, 0.02);
   EXPECT_LT(d.damping, 0.02);
   EXPECT_LT(d.excitation, 0.02);
@@ -193,15 +202,15 @@ TEST(RigidResponse, HalfCylinderTransferredRigidModesWithinOnePercent) {
 }
 
 // LF-S added mass, damping and exciting forces within 2 % of the fluid mesh's on the three rigid
-// cases (seed: 2.1 %, 2.1 %, 3.3 %); each body's half-extent is 45 m.
+// cases (seed: 2.1 %, 2.1 %, 3.3 %).
 TEST(RigidResponse, BoxCoefficientsWithinTwoPercent) {
-  expect_coefficients_within_two_percent("box", 45.0);
+  expect_coefficients_within_two_percent("box");
 }
 
 TEST(RigidResponse, HemisphereCoefficientsWithinTwoPercent) {
-  expect_coefficients_within_two_percent("hemisphere", 45.0);
+  expect_coefficients_within_two_percent("hemisphere");
 }
 
 TEST(RigidResponse, HalfCylinderCoefficientsWithinTwoPercent) {
-  expect_coefficients_within_two_percent("halfcylinder", 45.0);
+  expect_coefficients_within_two_percent("halfcylinder");
 }
