@@ -235,11 +235,15 @@ PanelSolver build_panel_solver(const CaseSpec& c, const SurfaceMesh& wetted) {
   PanelMesh mesh = make_panel_mesh(wetted, source);
   std::vector<PanelGeometry> lid;
   if (c.fluid_lid) lid = make_interior_lid(mesh, c.fluid_lid_rings);
+  return PanelSolver(std::move(mesh), panel_options(c), std::move(lid));
+}
+
+PanelOptions panel_options(const CaseSpec& c) {
   PanelOptions po;
   po.water_density = c.water_density;
   po.gravity = c.gravity;
   po.mixed_precision_lu = c.fluid_mixed_precision_lu;
-  return PanelSolver(std::move(mesh), po, std::move(lid));
+  return po;
 }
 
 std::vector<std::string> wetted_sets(const CaseSpec& c) {

@@ -40,6 +40,8 @@ ShellModel build_shell_model(const CaseSpec& c);
 // The panel solver of the case's fluid mesh `wetted` (from build_fluid_mesh): its panels, the
 // interior lid unless [fluid] lid = false, the environment's density and gravity.
 PanelSolver build_panel_solver(const CaseSpec& c, const SurfaceMesh& wetted);
+// The fluid solver's options of the case: water density, gravity, [fluid] lu_precision.
+PanelOptions panel_options(const CaseSpec& c);
 // The structure's wetted sets: [hydrostatics] wetted_sets, else the generator's outer hull
 // (barge: bottom, side, end; cylinder: shell, end), else every set (mesh files, rigid cases).
 std::vector<std::string> wetted_sets(const CaseSpec& c);

@@ -166,11 +166,7 @@ HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out
 
   // Frequency-independent Rankine influence matrices.
   watch = Stopwatch();
-  PanelOptions po;
-  po.water_density = c.water_density;
-  po.gravity = c.gravity;
-  po.mixed_precision_lu = c.fluid_mixed_precision_lu;
-  const PanelSolver solver(std::move(mesh), po, std::move(lid));
+  const PanelSolver solver(std::move(mesh), panel_options(c), std::move(lid));
   const Eigen::MatrixXd normals = solver.rigid_mode_normals(origin);
   const double seconds_rankine = watch.seconds();
   log.info(stage, "Rankine influence matrices in " + fmt("%.2f", seconds_rankine) + " s");
