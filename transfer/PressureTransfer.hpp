@@ -85,7 +85,8 @@ struct PressureTransferOptions {
   // no equality (see PressureTransfer.cpp). 0 keeps every one (the seed's LF-S). [0, 1). On the
   // barge, 3e-2 with 200-element patches keeps the structural field within 4-7 % RMS of the
   // smooth one (0 and the case's patches: 97 %) at a fluid-vs-structural path difference of
-  // 0.78 % (0.20 %): docs/VERIFICATION.md, "The LF-S pressure field on the barge".
+  // 0.78 % (0.20 %) at T = 5 and 8 s, but 3.3 % (0.99 %) over the full run (mode 10 in beam seas):
+  // docs/VERIFICATION.md, "The LF-S pressure field on the barge".
   double patch_rank_tolerance = 0.0;
   // GF-S/GF-F: modes whose constraint row is below this fraction of the largest are dropped (no
   // wetted normal displacement), and the Schur complement is solved in the least-squares sense
