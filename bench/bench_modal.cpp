@@ -16,12 +16,15 @@
 #include <fstream>
 #include <string>
 
+#include "BenchSupport.hpp"
 #include "core/Log.hpp"
 #include "core/generators/BargeGenerator.hpp"
 #include "io/CalculixDeck.hpp"
 #include "solver/structure/ModalAnalysis.hpp"
 
 namespace {
+
+using flexwave::bench::peak_rss_mb;
 
 std::vector<flexwave::ShellSection> barge_sections(const flexwave::SurfaceMesh& m) {
   std::vector<flexwave::ShellSection> s(m.group_names.size(),
@@ -38,12 +41,6 @@ long dof_count(const flexwave::SurfaceMesh& m) {
   long n = m.node_count();
   for (const auto& e : m.elements) n += e.is_triangle() ? 0 : 1;
   return 6 * n;
-}
-
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
 }  // namespace

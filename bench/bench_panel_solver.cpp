@@ -37,6 +37,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "BenchSupport.hpp"
 #include "core/generators/HemisphereGenerator.hpp"
 #include "solver/fluid/GreenFunction.hpp"
 #include "solver/fluid/InteriorLid.hpp"
@@ -44,6 +45,9 @@
 #include "solver/fluid/PanelSolver.hpp"
 
 namespace {
+
+using flexwave::bench::median;
+using flexwave::bench::peak_rss_mb;
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
@@ -61,18 +65,6 @@ double process_cpu_seconds() {
 double load_average() {
   double l[1] = {0.0};
   return getloadavg(l, 1) == 1 ? l[0] : -1.0;
-}
-
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
 }
 
 // OpenBLAS's own report of its kernel and threads, looked up at run time so that the bench also

@@ -18,22 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "BenchSupport.hpp"
 #include "io/CaseReader.hpp"
 #include "pipeline/ModesStage.hpp"
 #include "pipeline/TransferSetup.hpp"
 
 namespace {
 
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using flexwave::bench::median;
+using flexwave::bench::peak_rss_mb;
 
 }  // namespace
 
