@@ -480,13 +480,12 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
       }
   }
   // The same comparison in the unit of a translation: the rotations (rigid modes 4-6, about the
-  // origin) per unit displacement at L, the wetted fluid mesh's largest half-extent, every entry
+  // origin) per unit displacement at the transfer's rotation arm (the wetted fluid mesh's largest
+  // half-extent), every entry
   // relative to the period's largest diagonal entry (A, B) or to the largest force of the period
   // and heading (F). Moments that vanish on the exact body (about a sphere's centre, a cylinder's
   // axis) then count at their size, not against their own discretisation residue.
-  const double half_extent = std::max(
-      1e-12, 0.5 * (setup.fluid.nodes.colwise().maxCoeff() - setup.fluid.nodes.colwise().minCoeff())
-                       .maxCoeff());
+  const double half_extent = setup.rotation_arm;
   double a_unit = 0, b_unit = 0, f_unit = 0;
   {
     Eigen::VectorXd sc = Eigen::VectorXd::Ones(nm);

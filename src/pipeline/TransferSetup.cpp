@@ -125,13 +125,13 @@ TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log&
   // origin) per unit displacement at L, the fluid mesh's largest half-extent, and every mode
   // relative to the largest exact |psi . n| of them all (a mode whose exact psi . n vanishes, yaw
   // of a sphere, is not compared with its own round-off).
-  const double half_extent = std::max(
+  t.rotation_arm = std::max(
       1e-12,
       0.5 * (t.fluid.nodes.colwise().maxCoeff() - t.fluid.nodes.colwise().minCoeff()).maxCoeff());
   t.rigid_normal_error = Eigen::VectorXd::Zero(nr);
   double big = 0;
   for (int j = 0; j < nr; ++j) {
-    const double scale = j < 3 ? 1.0 : 1.0 / half_extent;
+    const double scale = j < 3 ? 1.0 : 1.0 / t.rotation_arm;
     for (int p = 0; p < np; ++p) {
       const Eigen::Vector3d u = rigid_value(j, t.fluid.element_centroid(p));
       const Eigen::Vector3d n = t.fluid.element_normal(p);

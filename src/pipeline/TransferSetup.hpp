@@ -35,6 +35,9 @@ struct TransferSetup {
   // mesh's half-extent, relative to the largest exact value of all six so scaled; zero when the
   // modes were not transferred (a rigid case with [smoothing] rigid_modes = "exact").
   Eigen::VectorXd rigid_normal_error;
+  // The arm at which rotations are compared with translations (per unit displacement there): the
+  // fluid mesh's largest half-extent, m.
+  double rotation_arm = 1.0;
   std::unique_ptr<PressureTransfer> pressure;
   nlohmann::json summary;
 };
