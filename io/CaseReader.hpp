@@ -7,9 +7,13 @@
 #include <string>
 
 #include "core/CaseSpec.hpp"
+#include "io/GeneratorParameters.hpp"  // describe_generators()
 
 namespace flexwave {
 
+// The schema (keys, defaults, ranges) is io/CaseSchema.hpp; CaseSpec::effective_settings gets
+// the case as TOML with every default filled in (what case_used.toml holds).
+//
 // path: a case directory (containing case.toml) or a .toml file. Relative mesh paths in the file
 // are resolved against the file's directory.
 CaseSpec read_case(const std::filesystem::path& path);
@@ -19,8 +23,5 @@ CaseSpec read_case(const std::filesystem::path& path);
 CaseSpec parse_case(const std::string& text, const std::filesystem::path& source_name,
                     const std::filesystem::path& base_dir);
 
-// The generators a case may name, and their parameters: "name (unit, default, range): help" lines,
-// for --help and for messages.
-std::string describe_generators();
 
 }  // namespace flexwave

@@ -9,6 +9,7 @@
 
 #include "core/Error.hpp"
 #include "io/CaseReader.hpp"
+#include "io/CaseSchema.hpp"
 #include "pipeline/CheckCommand.hpp"
 #include "pipeline/CompareCommand.hpp"
 #include "pipeline/DefaultCase.hpp"
@@ -113,6 +114,9 @@ int main(int argc, char** argv) {
       app.add_subcommand("default-case", "print the embedded default case (a commented case.toml)");
   CLI::App* defaults = app.add_subcommand(
       "print-defaults", "print a commented case template with every key and its default");
+  bool markdown = false;
+  defaults->add_flag("--markdown", markdown,
+                     "print the key tables of docs/CASE_FORMAT.md instead (from the same schema)");
   CLI::App* gens =
       app.add_subcommand("generators", "list the built-in mesh generators and their parameters");
 
@@ -128,7 +132,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (defaults->parsed()) {
-      std::fputs(flexwave::case_template().c_str(), stdout);
+      std::fputs(markdown ? flexwave::case_key_tables_markdown().c_str()
+                          : flexwave::case_template().c_str(),
+                 stdout);
       return 0;
     }
     if (gens->parsed()) {
@@ -148,19 +154,21 @@ int main(int argc, char** argv) {
     opt.out_dir = a.out_dir;
     opt.quiet = a.quiet;
     if (check->parsed()) return flexwave::run_check(c);
-    const std::string text = flexwave::case_text(a.case_path);
-    if (hydro->parsed()) return flexwave::run_hydro(c, text, opt);
-    if (hydrostatics->parsed()) return flexwave::run_hydrostatics(c, text, opt);
-    if (transfer->parsed()) return flexwave::run_transfer(c, text, opt);
+    if (hydro->parsed()) return flexwave::run_hydro(c, opt);
+    if (hydrostatics->parsed()) return flexwave::run_hydrostatics(c, opt);
+    if (transfer->parsed()) return flexwave::run_transfer(c, opt);
     if (render->parsed()) return flexwave::run_render(c, rr, opt);
     if (compare->parsed()) return flexwave::run_compare(c, cr, opt);
-    return run->parsed() ? flexwave::run_all(c, text, opt) : flexwave::run_modes(c, text, opt);
+    return run->parsed() ? flexwave::run_all(c, opt) : flexwave::run_modes(c, opt);
   } catch (const flexwave::InputError& e) {
     std::fprintf(stderr, "flexwave: error: %s\n", e.what());
     return 2;
   } catch (const flexwave::NumericalError& e) {
     std::fprintf(stderr, "flexwave: numerical failure: %s\n", e.what());
     return 3;
+  } catch (const flexwave::InternalError& e) {
+    std::fprintf(stderr, "flexwave: %s (a bug of flexwave: please report it)\n", e.what());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "flexwave: internal error: %s\n", e.what());
     return 4;

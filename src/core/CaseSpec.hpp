@@ -133,6 +133,9 @@ struct RenderSpec {
 
 struct CaseSpec {
   std::filesystem::path file;  // the case.toml that was read
+  // The case as TOML with every default filled in, written by the case reader from the schema
+  // (io/CaseSchema.hpp): what case_used.toml holds. Empty for a case built in code.
+  std::string effective_settings;
   std::string name;
   std::string description;
   double water_density = 1025.0;  // kg/m^3

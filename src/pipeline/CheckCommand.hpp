@@ -58,13 +58,6 @@ void check_structural_mesh(const SurfaceMesh& mesh, CheckReport& report,
 // without a section, patches that do not describe the body) become error items.
 CheckReport check_case(const CaseSpec& c);
 
-// The case with every default filled in, as TOML (comments name where values came from).
-std::string effective_settings(const CaseSpec& c);
-
-// `flexwave print-defaults`: a commented case template with every key and its default; the
-// uncommented part is a valid case (the seed's barge).
-const std::string& case_template();
-
 // The `flexwave check` command: the report and the effective settings on stdout. Returns 0 when no
 // check failed, 1 otherwise.
 int run_check(const CaseSpec& c);

@@ -366,11 +366,11 @@ HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out
   return out;
 }
 
-int run_hydro(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt) {
+int run_hydro(const CaseSpec& c, const RunOptions& opt) {
   Log log(opt.quiet);
   const std::filesystem::path dir = output_directory(c, opt);
   log.info("hydro", "case '" + c.name + "' from " + c.file.string() + " -> " + dir.string());
-  write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << toml_text; });
+  write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << c.effective_settings; });
   std::vector<double> periods;
   std::vector<Eigen::MatrixXcd> motions;
   HydroDatabase db;  // the WAMIT and NetCDF files (pipeline/HydroExport.hpp)

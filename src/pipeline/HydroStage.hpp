@@ -57,6 +57,6 @@ HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out
 
 // The `flexwave hydro` command: the stage, case_used.toml, and a short printed summary. Returns
 // the exit code (0 ok, 1 the weight/buoyancy check failed).
-int run_hydro(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt);
+int run_hydro(const CaseSpec& c, const RunOptions& opt);
 
 }  // namespace flexwave

@@ -264,7 +264,7 @@ HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome
   return out;
 }
 
-int run_hydrostatics(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt) {
+int run_hydrostatics(const CaseSpec& c, const RunOptions& opt) {
   Log log(opt.quiet);
   const std::filesystem::path dir = output_directory(c, opt);
   log.info("hydrostatics", "case '" + c.name + "' from " + c.file.string() + " -> " + dir.string());
@@ -273,7 +273,7 @@ int run_hydrostatics(const CaseSpec& c, const std::string& toml_text, const RunO
                      "flexwave hydrostatics needs a shell model ([structure] rigid = true here)",
                      "the classical restoring matrix of a rigid case is in `flexwave hydro` "
                      "(hydro/restoring.csv)");
-  write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << toml_text; });
+  write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << c.effective_settings; });
   ModesStageOptions mo;
   mo.write_mode_shapes = false;
   const ModesOutcome m = run_modes_stage(c, dir, log, mo);

@@ -44,6 +44,6 @@ HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome
 
 // The `flexwave hydrostatics` command: stage 1, this stage, case_used.toml, summary.json and a
 // short printed summary. Returns the exit code (0 ok, 1 a check failed).
-int run_hydrostatics(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt);
+int run_hydrostatics(const CaseSpec& c, const RunOptions& opt);
 
 }  // namespace flexwave

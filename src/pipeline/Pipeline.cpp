@@ -88,12 +88,12 @@ ResponseStageOptions response_options_for_images(const CaseSpec& c) {
 
 namespace {
 
-int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt,
+int modes_and_summary(const CaseSpec& c, const RunOptions& opt,
                       const char* command) {
   Log log(opt.quiet);
   const std::filesystem::path dir = output_directory(c, opt);
   log.info(command, "case '" + c.name + "' from " + c.file.string() + " -> " + dir.string());
-  write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << toml_text; });
+  write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << c.effective_settings; });
   ModesOutcome m = run_modes_stage(c, dir, log);
   const bool run = std::string(command) == "run";
   nlohmann::json hydrostatics, response;
@@ -172,12 +172,12 @@ int modes_and_summary(const CaseSpec& c, const std::string& toml_text, const Run
 
 }  // namespace
 
-int run_modes(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt) {
-  return modes_and_summary(c, toml_text, opt, "modes");
+int run_modes(const CaseSpec& c, const RunOptions& opt) {
+  return modes_and_summary(c, opt, "modes");
 }
 
-int run_all(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt) {
-  return modes_and_summary(c, toml_text, opt, "run");
+int run_all(const CaseSpec& c, const RunOptions& opt) {
+  return modes_and_summary(c, opt, "run");
 }
 
 }  // namespace flexwave

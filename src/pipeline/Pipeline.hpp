@@ -27,8 +27,8 @@ std::string case_text(const std::filesystem::path& path);
 
 // `flexwave modes`: stage 1 only. `flexwave run`: every stage that exists. Both write
 // summary.json and print a short summary. Return the process exit code (0 ok, 1 a check failed).
-int run_modes(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt);
-int run_all(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt);
+int run_modes(const CaseSpec& c, const RunOptions& opt);
+int run_all(const CaseSpec& c, const RunOptions& opt);
 
 // The hydrostatic stiffness (flexible cases: the hydrostatics stage, whose summary goes to
 // *hydrostatics when given), the structural damping and the response stage, on modes m; with

@@ -33,12 +33,12 @@ struct Method {
 
 }  // namespace
 
-int run_transfer(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt) {
+int run_transfer(const CaseSpec& c, const RunOptions& opt) {
   Log log(opt.quiet);
   const std::string stage = "transfer";
   const std::filesystem::path dir = output_directory(c, opt);
   log.info(stage, "case '" + c.name + "' from " + c.file.string() + " -> " + dir.string());
-  write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << toml_text; });
+  write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << c.effective_settings; });
   if (c.periods.empty())
     throw InputError(c.file.string(), "the case has no wave periods",
                      "add [waves] periods = [...] (s) or { start, stop, step }");

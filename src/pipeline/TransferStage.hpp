@@ -19,6 +19,6 @@
 namespace flexwave {
 
 // Returns the exit code: 0, or 1 when no method could be set up.
-int run_transfer(const CaseSpec& c, const std::string& toml_text, const RunOptions& opt);
+int run_transfer(const CaseSpec& c, const RunOptions& opt);
 
 }  // namespace flexwave

@@ -1,7 +1,7 @@
 // `flexwave check` (pipeline/CheckCommand.hpp): the mesh checks on good and bad meshes (flipped
 // panels, inward normals, holes, panels above the water, degenerate and stretched panels, too few
-// panels per wavelength, a shell in two parts), the case checks on the case directories, and the
-// template of `flexwave print-defaults`.
+// panels per wavelength, a shell in two parts) and the case checks on the case directories. The
+// effective settings and the template: test_case_schema.cpp.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -168,95 +168,6 @@ TEST(CheckCase, PatchesThatMissTheMesh) {
   const CheckReport r = check_case(c);
   EXPECT_FALSE(r.passed());
   EXPECT_THAT(items(r, CheckLevel::error), HasSubstr("largest projection distance"));
-}
-
-TEST(CheckCase, EffectiveSettingsAreAValidCase) {
-  for (const std::string name :
-       {"box", "box_imported", "halfcylinder", "hemisphere", "barge", "cylinder"}) {
-    const CaseSpec c = read_case(test::source_dir() / "cases" / name);
-    const std::string text = effective_settings(c);
-    EXPECT_THAT(text, HasSubstr("lid = true")) << name;
-    EXPECT_THAT(text, HasSubstr("method = \"LF-S\"")) << name;
-    // Read back: the same case.
-    const CaseSpec back = parse_case(text, "effective.toml", test::source_dir() / "cases" / name);
-    EXPECT_EQ(back.periods, c.periods) << name;
-    EXPECT_EQ(back.headings_deg, c.headings_deg) << name;
-    EXPECT_EQ(back.structure.parameters, c.structure.parameters) << name;
-    EXPECT_EQ(back.structure.file, c.structure.file) << name;
-    EXPECT_EQ(back.fluid.merge_triangles, c.fluid.merge_triangles) << name;
-    EXPECT_EQ(back.fluid_panel_size, c.fluid_panel_size) << name;
-    EXPECT_EQ(back.sets.size(), c.sets.size()) << name;
-    EXPECT_EQ(back.patches.size(), c.patches.size()) << name;
-    EXPECT_EQ(back.flexible_modes, c.flexible_modes) << name;
-    EXPECT_EQ(back.smoothing.lambda, c.smoothing.lambda) << name;
-    EXPECT_TRUE(back.rigid_body.centre_of_gravity == c.rigid_body.centre_of_gravity) << name;
-  }
-}
-
-TEST(PrintDefaults, TemplateIsTheDefaultBarge) {
-  const CaseSpec t = parse_case(case_template(), "template.toml", test::source_dir());
-  const CaseSpec barge = read_case(test::source_dir() / "cases/barge");
-  EXPECT_EQ(t.structure.generator, "barge");
-  EXPECT_EQ(t.structure.parameters, barge.structure.parameters);
-  EXPECT_EQ(t.sets.size(), barge.sets.size());
-  EXPECT_EQ(t.flexible_modes, 4);
-  EXPECT_EQ(t.water_density, 1025.0);
-  // Every key the reader knows appears in the template.
-  for (const char* key : {"water_density",
-                          "gravity",
-                          "youngs_modulus",
-                          "poisson_ratio",
-                          "density",
-                          "rigid",
-                          "generator",
-                          "mesh",
-                          "model",
-                          "format",
-                          "scale",
-                          "up",
-                          "mirror_x",
-                          "mirror_y",
-                          "merge_triangles",
-                          "element_size",
-                          "thickness",
-                          "material",
-                          "massless",
-                          "mass",
-                          "centre_of_gravity",
-                          "radii_of_gyration",
-                          "flexible",
-                          "reference_point",
-                          "reference_direction",
-                          "position",
-                          "sets",
-                          "panel_size",
-                          "lid",
-                          "lid_rings",
-                          "periods",
-                          "headings",
-                          "type",
-                          "groups",
-                          "origin",
-                          "axis",
-                          "radius",
-                          "length",
-                          "beam",
-                          "draft",
-                          "method",
-                          "lambda",
-                          "displacement_alpha",
-                          "displacement_beta",
-                          "pressure_alpha",
-                          "pressure_beta",
-                          "rigid_modes",
-                          "energy_patch_elements",
-                          "energy_rank_tolerance",
-                          "formulation",
-                          "wetted_sets",
-                          "face_offset",
-                          "accept_imbalance",
-                          "structural_damping"})
-    EXPECT_THAT(case_template(), HasSubstr(std::string(key) + " =")) << key;
 }
 
 }  // namespace
