@@ -168,30 +168,22 @@ Layout make_layout(const std::vector<ContourPanel>& panels, const ContourOptions
   return L;
 }
 
-}  // namespace
-
-ContourImage render_contours(const std::vector<ContourPanel>& panels, const ContourOptions& opt) {
-  opt.validate();
-  check_panels(panels);
-  ContourImage out;
-  choose_scale(panels, opt, out);
-  const ColorMap map(out.color_map);
-  const Layout L = make_layout(panels, opt);
-  const int W = opt.width, H = opt.height;
-  if (L.area_w < 16 || L.area_h < 16)
-    throw InputError("contour image option 'width/height'", "the image is too small for its labels",
-                     "make it larger");
-
-  // Camera frame: right, up, towards the eye.
-  const Eigen::Vector3d toward = opt.camera.direction.normalized();
-  const Eigen::Vector3d right = (-toward).cross(opt.camera.up).normalized();
+// Camera frame: rows right, up, towards the eye.
+Eigen::Matrix3d camera_rotation(const Camera& camera) {
+  const Eigen::Vector3d toward = camera.direction.normalized();
+  const Eigen::Vector3d right = (-toward).cross(camera.up).normalized();
   const Eigen::Vector3d up = right.cross(-toward);
   Eigen::Matrix3d R;
   R.row(0) = right.transpose();
   R.row(1) = up.transpose();
   R.row(2) = toward.transpose();
+  return R;
+}
 
-  // Panel viewports and one length scale (pixels per metre) for all.
+// Panel viewports side by side in the mesh area and one length scale (pixels per metre) for all;
+// each mesh is centred in its panel, its depth range fills about 90 % of the clip depth.
+std::vector<PanelView> place_panels(const std::vector<ContourPanel>& panels, const Layout& L,
+                                    const Eigen::Matrix3d& R) {
   const int n = static_cast<int>(panels.size());
   const int pw = L.area_w / n;
   struct Extent {
@@ -205,9 +197,9 @@ ContourImage render_contours(const std::vector<ContourPanel>& panels, const Cont
     const Eigen::Vector3d size = (ext[k].hi - ext[k].lo).cwiseMax(1e-12);
     scale = std::min({scale, 0.92 * pw / size.x(), 0.92 * L.area_h / size.y()});
   }
-  out.panels.resize(n);
+  std::vector<PanelView> views(n);
   for (int k = 0; k < n; ++k) {
-    PanelView& v = out.panels[k];
+    PanelView& v = views[k];
     v.x0 = L.area_x0 + k * pw;
     v.y0 = L.area_y0;
     v.width = pw;
@@ -225,15 +217,27 @@ ContourImage render_contours(const std::vector<ContourPanel>& panels, const Cont
     M(3, 3) = 1.0;
     v.world_to_clip = M;
   }
+  return views;
+}
 
-  // The 3-D part, supersampled.
-  int S = opt.supersample;
-  while (S > 1 && S * std::max(W, H) > 8192) --S;
-  const int SW = S * W, SH = S * H;
-  OsMesaPtr ctx(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr));
-  if (!ctx) throw NumericalError("OSMesa: cannot create an off-screen OpenGL context");
-  std::vector<unsigned char> buffer(static_cast<std::size_t>(SW) * SH * 4);
-  if (!OSMesaMakeCurrent(ctx.get(), buffer.data(), GL_UNSIGNED_BYTE, SW, SH))
+// An OSMesa context bound to an RGBA buffer of S x the image size (S reduced until the buffer is
+// at most 8192 pixels each way), cleared to white with depth testing and smooth shading on.
+struct OffscreenFrame {
+  int S = 1, SW = 0, SH = 0;
+  std::vector<unsigned char> buffer;  // SW x SH x RGBA, rows from the bottom
+  OsMesaPtr ctx;                      // declared last: released before the buffer
+};
+
+OffscreenFrame make_offscreen_frame(int W, int H, int supersample) {
+  OffscreenFrame f;
+  f.S = supersample;
+  while (f.S > 1 && f.S * std::max(W, H) > 8192) --f.S;
+  f.SW = f.S * W;
+  f.SH = f.S * H;
+  f.ctx.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr));
+  if (!f.ctx) throw NumericalError("OSMesa: cannot create an off-screen OpenGL context");
+  f.buffer.resize(static_cast<std::size_t>(f.SW) * f.SH * 4);
+  if (!OSMesaMakeCurrent(f.ctx.get(), f.buffer.data(), GL_UNSIGNED_BYTE, f.SW, f.SH))
     throw NumericalError("OSMesa: cannot bind the off-screen buffer");
 
   glClearColor(1.f, 1.f, 1.f, 1.f);
@@ -241,7 +245,12 @@ ContourImage render_contours(const std::vector<ContourPanel>& panels, const Cont
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glShadeModel(GL_SMOOTH);
+  return f;
+}
 
+// The colour map as a linearly interpolated 1-D texture modulating the (lit) white surface;
+// returns the texture name, bound.
+GLuint bind_color_map_texture(const ColorMap& map) {
   GLuint tex = 0;
   glGenTextures(1, &tex);
   glBindTexture(GL_TEXTURE_1D, tex);
@@ -259,91 +268,112 @@ ContourImage render_contours(const std::vector<ContourPanel>& panels, const Cont
   glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  return tex;
+}
 
+// The head light: ambient 0.5 + diffuse 0.5, two sided, a directional light from the eye.
+void set_head_light(const Eigen::Vector3d& toward) {
+  const GLfloat ambient[] = {0.5f, 0.5f, 0.5f, 1.f};
+  const GLfloat none[] = {0.f, 0.f, 0.f, 1.f};
+  const GLfloat diffuse[] = {0.5f, 0.5f, 0.5f, 1.f};
+  const GLfloat white[] = {1.f, 1.f, 1.f, 1.f};
+  const GLfloat pos[] = {static_cast<GLfloat>(toward.x()), static_cast<GLfloat>(toward.y()),
+                         static_cast<GLfloat>(toward.z()), 0.f};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glLightfv(GL_LIGHT0, GL_AMBIENT, none);
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  glLightfv(GL_LIGHT0, GL_SPECULAR, none);
+  glLightfv(GL_LIGHT0, GL_POSITION, pos);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, white);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
+  glEnable(GL_LIGHT0);
+}
+
+// Field value -> texture coordinate: [range_min, range_max] onto the texel centres, clamped.
+struct TextureScale {
+  double lo = 0, span = 1;
+  GLfloat operator()(double v) const {
+    const double t = std::clamp((v - lo) / span, 0.0, 1.0);
+    return static_cast<GLfloat>((0.5 + t * (ColorMap::kTableSize - 1)) / ColorMap::kTableSize);
+  }
+};
+
+// The elements of one panel as textured triangles (quads as fans), pushed back in depth so the
+// edges drawn over them are not hidden.
+void draw_faces(const ContourPanel& p, const TextureScale& texcoord, bool lighting) {
+  glEnable(GL_TEXTURE_1D);
+  if (lighting) glEnable(GL_LIGHTING);
+  glColor3f(1.f, 1.f, 1.f);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.f, 1.f);
+  glBegin(GL_TRIANGLES);
+  for (int e = 0; e < p.mesh.element_count(); ++e) {
+    const MeshElement& el = p.mesh.elements[e];
+    const Eigen::Vector3d nrm = face_normal(p.mesh, el);
+    glNormal3d(nrm.x(), nrm.y(), nrm.z());
+    const int nn = el.node_count();
+    for (int t = 1; t + 1 < nn; ++t) {
+      for (int j : {0, t, t + 1}) {
+        const int node = el.nodes[j];
+        glTexCoord1f(texcoord(p.location == FieldLocation::element ? p.values[e] : p.values[node]));
+        glVertex3d(p.mesh.nodes(node, 0), p.mesh.nodes(node, 1), p.mesh.nodes(node, 2));
+      }
+    }
+  }
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_TEXTURE_1D);
+  glDisable(GL_LIGHTING);
+}
+
+// Each element edge once, dark grey and half transparent, S pixels wide in the supersampled frame.
+void draw_edges(const SurfaceMesh& mesh, int S) {
+  std::set<std::pair<int, int>> edges;
+  for (const MeshElement& el : mesh.elements)
+    for (int j = 0; j < el.node_count(); ++j) {
+      const int a = el.nodes[j], b = el.nodes[(j + 1) % el.node_count()];
+      edges.emplace(std::min(a, b), std::max(a, b));
+    }
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glLineWidth(static_cast<GLfloat>(S));
+  glColor4f(0.08f, 0.08f, 0.08f, 0.45f);
+  glBegin(GL_LINES);
+  for (const auto& [a, b] : edges) {
+    glVertex3d(mesh.nodes(a, 0), mesh.nodes(a, 1), mesh.nodes(a, 2));
+    glVertex3d(mesh.nodes(b, 0), mesh.nodes(b, 1), mesh.nodes(b, 2));
+  }
+  glEnd();
+  glDisable(GL_BLEND);
+}
+
+// The 3-D part: every panel in its viewport of the supersampled frame.
+void draw_meshes(const std::vector<ContourPanel>& panels, const ContourOptions& opt,
+                 const ContourImage& out, const ColorMap& map, const Eigen::Vector3d& toward,
+                 int S) {
+  const GLuint tex = bind_color_map_texture(map);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
-  if (opt.lighting) {
-    const GLfloat ambient[] = {0.5f, 0.5f, 0.5f, 1.f};
-    const GLfloat none[] = {0.f, 0.f, 0.f, 1.f};
-    const GLfloat diffuse[] = {0.5f, 0.5f, 0.5f, 1.f};
-    const GLfloat white[] = {1.f, 1.f, 1.f, 1.f};
-    const GLfloat pos[] = {static_cast<GLfloat>(toward.x()), static_cast<GLfloat>(toward.y()),
-                           static_cast<GLfloat>(toward.z()), 0.f};
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-    glLightfv(GL_LIGHT0, GL_AMBIENT, none);
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
-    glLightfv(GL_LIGHT0, GL_SPECULAR, none);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, white);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, white);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, none);
-    glEnable(GL_LIGHT0);
-  }
-
-  const double span = out.range_max - out.range_min;
-  const auto texcoord = [&](double v) {
-    const double t = std::clamp((v - out.range_min) / span, 0.0, 1.0);
-    return static_cast<GLfloat>((0.5 + t * (ColorMap::kTableSize - 1)) / ColorMap::kTableSize);
-  };
-
-  for (int k = 0; k < n; ++k) {
+  if (opt.lighting) set_head_light(toward);
+  const TextureScale texcoord{out.range_min, out.range_max - out.range_min};
+  for (std::size_t k = 0; k < panels.size(); ++k) {
     const PanelView& v = out.panels[k];
-    const ContourPanel& p = panels[k];
-    glViewport(S * v.x0, S * (H - v.y0 - v.height), S * v.width, S * v.height);
+    glViewport(S * v.x0, S * (opt.height - v.y0 - v.height), S * v.width, S * v.height);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(v.world_to_clip.data());
     glMatrixMode(GL_MODELVIEW);
-
-    glEnable(GL_TEXTURE_1D);
-    if (opt.lighting) glEnable(GL_LIGHTING);
-    glColor3f(1.f, 1.f, 1.f);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.f, 1.f);
-    glBegin(GL_TRIANGLES);
-    for (int e = 0; e < p.mesh.element_count(); ++e) {
-      const MeshElement& el = p.mesh.elements[e];
-      const Eigen::Vector3d nrm = face_normal(p.mesh, el);
-      glNormal3d(nrm.x(), nrm.y(), nrm.z());
-      const int nn = el.node_count();
-      for (int t = 1; t + 1 < nn; ++t) {
-        for (int j : {0, t, t + 1}) {
-          const int node = el.nodes[j];
-          glTexCoord1f(
-              texcoord(p.location == FieldLocation::element ? p.values[e] : p.values[node]));
-          glVertex3d(p.mesh.nodes(node, 0), p.mesh.nodes(node, 1), p.mesh.nodes(node, 2));
-        }
-      }
-    }
-    glEnd();
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glDisable(GL_TEXTURE_1D);
-    glDisable(GL_LIGHTING);
-
-    if (opt.edges) {
-      std::set<std::pair<int, int>> edges;
-      for (const MeshElement& el : p.mesh.elements)
-        for (int j = 0; j < el.node_count(); ++j) {
-          const int a = el.nodes[j], b = el.nodes[(j + 1) % el.node_count()];
-          edges.emplace(std::min(a, b), std::max(a, b));
-        }
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-      glLineWidth(static_cast<GLfloat>(S));
-      glColor4f(0.08f, 0.08f, 0.08f, 0.45f);
-      glBegin(GL_LINES);
-      for (const auto& [a, b] : edges) {
-        glVertex3d(p.mesh.nodes(a, 0), p.mesh.nodes(a, 1), p.mesh.nodes(a, 2));
-        glVertex3d(p.mesh.nodes(b, 0), p.mesh.nodes(b, 1), p.mesh.nodes(b, 2));
-      }
-      glEnd();
-      glDisable(GL_BLEND);
-    }
+    draw_faces(panels[k], texcoord, opt.lighting);
+    if (opt.edges) draw_edges(panels[k].mesh, S);
   }
   glFinish();
   glDeleteTextures(1, &tex);
+}
 
-  // Average S x S blocks; GL rows run from the bottom.
+// The image of W x H pixels: averages of S x S blocks of the frame (GL rows run from the bottom).
+Image downsample(const OffscreenFrame& f, int W, int H) {
+  const int S = f.S;
   Image img(W, H);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -351,8 +381,8 @@ ContourImage render_contours(const std::vector<ContourPanel>& panels, const Cont
       for (int dy = 0; dy < S; ++dy)
         for (int dx = 0; dx < S; ++dx) {
           const std::size_t i =
-              4 * (static_cast<std::size_t>(SH - 1 - (S * y + dy)) * SW + (S * x + dx));
-          for (int ch = 0; ch < 3; ++ch) sum[ch] += buffer[i + ch];
+              4 * (static_cast<std::size_t>(f.SH - 1 - (S * y + dy)) * f.SW + (S * x + dx));
+          for (int ch = 0; ch < 3; ++ch) sum[ch] += f.buffer[i + ch];
         }
       const int s2 = S * S;
       img.set_pixel(x, y,
@@ -360,24 +390,31 @@ ContourImage render_contours(const std::vector<ContourPanel>& panels, const Cont
                      static_cast<std::uint8_t>((sum[1] + s2 / 2) / s2),
                      static_cast<std::uint8_t>((sum[2] + s2 / 2) / s2), 255});
     }
-  ctx.reset();
+  return img;
+}
 
-  // Annotations with Cairo.
-  render_detail::SurfacePtr surface = render_detail::to_cairo_surface(img);
-  render_detail::ContextPtr cr(cairo_create(surface.get()));
-  cairo_set_source_rgb(cr.get(), 0.0, 0.0, 0.0);
+// Title, panel labels and caption.
+void draw_texts(cairo_t* cr, const std::vector<ContourPanel>& panels, const ContourOptions& opt,
+                const Layout& L, const std::vector<PanelView>& views) {
+  const int W = opt.width, H = opt.height;
+  cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
   if (!opt.title.empty())
-    render_detail::draw_text(cr.get(), opt.title, 0.5 * W, 1.35 * L.title_fs, L.title_fs,
-                             Align::center, true);
-  for (int k = 0; k < n; ++k)
+    render_detail::draw_text(cr, opt.title, 0.5 * W, 1.35 * L.title_fs, L.title_fs, Align::center,
+                             true);
+  for (std::size_t k = 0; k < panels.size(); ++k)
     if (!panels[k].label.empty())
-      render_detail::draw_text(cr.get(), panels[k].label,
-                               out.panels[k].x0 + 0.5 * out.panels[k].width,
+      render_detail::draw_text(cr, panels[k].label, views[k].x0 + 0.5 * views[k].width,
                                L.area_y0 + L.area_h + 1.2 * L.text_fs, L.text_fs, Align::center);
   if (!opt.caption.empty())
-    render_detail::draw_text(cr.get(), opt.caption, 0.5 * W, H - 0.7 * L.text_fs, L.text_fs,
+    render_detail::draw_text(cr, opt.caption, 0.5 * W, H - 0.7 * L.text_fs, L.text_fs,
                              Align::center);
+}
 
+// The colour bar in the right-hand column, its heading shrunk until it fits; fills out.ticks and
+// out.color_bar.
+void draw_scale(cairo_t* cr, const ContourOptions& opt, const Layout& L, const ColorMap& map,
+                ContourImage& out) {
+  const int W = opt.width;
   render_detail::ColorBarSpec bar;
   bar.font_size = L.text_fs;
   bar.width = std::round(std::max(10.0, 0.018 * W));
@@ -388,14 +425,42 @@ ContourImage render_contours(const std::vector<ContourPanel>& panels, const Cont
   bar.hi = out.range_max;
   bar.heading = opt.field;
   if (!opt.units.empty()) bar.heading += (bar.heading.empty() ? "(" : " (") + opt.units + ")";
-  // The heading must fit in the column.
   const double room = W - bar.x0 - 0.2 * L.text_fs;
   while (!bar.heading.empty() && bar.font_size > 7 &&
-         render_detail::text_width(cr.get(), bar.heading, bar.font_size, true) > room)
+         render_detail::text_width(cr, bar.heading, bar.font_size, true) > room)
     bar.font_size *= 0.92;
-  out.ticks = render_detail::draw_color_bar(cr.get(), map, bar);
+  out.ticks = render_detail::draw_color_bar(cr, map, bar);
   out.color_bar = {static_cast<int>(bar.x0), static_cast<int>(bar.y0), static_cast<int>(bar.width),
                    static_cast<int>(bar.height)};
+}
+
+}  // namespace
+
+ContourImage render_contours(const std::vector<ContourPanel>& panels, const ContourOptions& opt) {
+  opt.validate();
+  check_panels(panels);
+  ContourImage out;
+  choose_scale(panels, opt, out);
+  const ColorMap map(out.color_map);
+  const Layout L = make_layout(panels, opt);
+  if (L.area_w < 16 || L.area_h < 16)
+    throw InputError("contour image option 'width/height'", "the image is too small for its labels",
+                     "make it larger");
+  const Eigen::Matrix3d R = camera_rotation(opt.camera);
+  out.panels = place_panels(panels, L, R);
+
+  Image img;
+  {
+    OffscreenFrame frame = make_offscreen_frame(opt.width, opt.height, opt.supersample);
+    draw_meshes(panels, opt, out, map, R.row(2).transpose(), frame.S);
+    img = downsample(frame, opt.width, opt.height);
+  }
+
+  // Annotations with Cairo.
+  render_detail::SurfacePtr surface = render_detail::to_cairo_surface(img);
+  render_detail::ContextPtr cr(cairo_create(surface.get()));
+  draw_texts(cr.get(), panels, opt, L, out.panels);
+  draw_scale(cr.get(), opt, L, map, out);
   cr.reset();
   out.image = render_detail::from_cairo_surface(surface.get());
   return out;
