@@ -87,34 +87,37 @@ double automatic_shift(const SparseMatrix& k, const SparseMatrix& m) {
   return -1e-7 * tk / tm;
 }
 
-}  // namespace
+// The problem on the free dofs: K and M without the rows and columns of the fixed dofs.
+struct FreeSystem {
+  std::vector<int> full_to_free;  // per dof: its index among the free dofs, -1 if fixed
+  int n_free = 0;
+  bool constrained = false;  // some dofs are fixed
+  SparseMatrix k, m;         // n_free x n_free
+};
 
-ModalResult run_modal_analysis(const ShellModel& model, const ModalOptions& options) {
-  options.validate();
-  const auto t0 = std::chrono::steady_clock::now();
+FreeSystem free_system(const ShellModel& model, const ModalOptions& options) {
   const int n_dof = model.dof_count();
-
-  // Free dofs.
-  std::vector<int> full_to_free(static_cast<std::size_t>(n_dof), 0);
+  FreeSystem s;
+  s.full_to_free.assign(static_cast<std::size_t>(n_dof), 0);
   for (int d : options.fixed_dofs) {
     if (d < 0 || d >= n_dof)
       throw InputError("modal options", "fixed dof " + std::to_string(d) + " does not exist");
-    full_to_free[static_cast<std::size_t>(d)] = -1;
+    s.full_to_free[static_cast<std::size_t>(d)] = -1;
   }
-  int n_free = 0;
-  for (int& f : full_to_free) f = (f < 0) ? -1 : n_free++;
-  const bool constrained = !options.fixed_dofs.empty();
-  const SparseMatrix k =
-      constrained ? restrict_to(model.stiffness, full_to_free, n_free) : model.stiffness;
-  const SparseMatrix m = constrained ? restrict_to(model.mass, full_to_free, n_free) : model.mass;
+  for (int& f : s.full_to_free) f = (f < 0) ? -1 : s.n_free++;
+  s.constrained = !options.fixed_dofs.empty();
+  s.k = s.constrained ? restrict_to(model.stiffness, s.full_to_free, s.n_free) : model.stiffness;
+  s.m = s.constrained ? restrict_to(model.mass, s.full_to_free, s.n_free) : model.mass;
+  return s;
+}
 
+// Throws InputError for a massless model, or for nev modes asked of no more mass-carrying dofs.
+void check_mass(const SparseMatrix& m, int nev) {
   double mass_trace = 0.0;
   for (int i = 0; i < m.rows(); ++i) mass_trace += m.coeff(i, i);
   if (!(mass_trace > 0.0))
     throw InputError("structural model", "has no mass (every element set is massless)",
                      "give a density to at least one element set");
-
-  const int nev = options.rigid_modes + options.flexible_modes;
   int n_massive = 0;
   for (int i = 0; i < m.rows(); ++i) n_massive += m.coeff(i, i) > 0.0 ? 1 : 0;
   if (nev >= n_massive)
@@ -122,34 +125,38 @@ ModalResult run_modal_analysis(const ShellModel& model, const ModalOptions& opti
                      std::to_string(nev) + " modes asked of a model with " +
                          std::to_string(n_massive) + " mass-carrying dofs",
                      "ask for fewer modes or refine the mesh");
+}
 
-  ModalResult res;
-  res.rigid_modes = options.rigid_modes;
-  const double sigma = options.shift < 0.0 ? options.shift : automatic_shift(k, m);
-  res.summary.shift = sigma;
+// Eigenpairs as the solver returns them: x n_dof x n, lambda = omega^2 in rad^2/s^2, ascending.
+struct EigenPairs {
+  Eigen::MatrixXd x;
+  Eigen::VectorXd lambda;
+};
 
-  // Shift-invert Lanczos on C = L^-1 P M P^T L^-T (ShiftInvertOperator.hpp): largest
-  // mu = 1/(lambda - sigma)  <=>  lowest lambda. For a free structure the six rigid modes R are
-  // known exactly (K R = 0): they are deflated, so that the solver never meets their six-fold
-  // eigenvalue and looks for flexible modes only.
-  const int nr = options.rigid_modes;
-  const bool deflate = nr == 6 && options.replace_rigid_modes && !constrained;
-  const int n_solve = deflate ? options.flexible_modes : nev;
-  ShiftInvertOperator op(k, m, sigma);
-  const Eigen::MatrixXd rigid = deflate ? rigid_body_modes(model) : Eigen::MatrixXd();
-  if (deflate) op.deflate(rigid);
-  Eigen::MatrixXd x_free(n_free, n_solve);
-  Eigen::VectorXd lambda(n_solve);
+// Shift-invert Lanczos on C = L^-1 P M P^T L^-T (ShiftInvertOperator.hpp): largest
+// mu = 1/(lambda - sigma)  <=>  lowest lambda. For a free structure the six rigid modes R are
+// known exactly (K R = 0): given as `rigid` (else empty) they are deflated, so that the solver
+// never meets their six-fold eigenvalue and looks for flexible modes only. Returns the n_solve
+// lowest pairs on all dofs (zero on the fixed ones); fills the solver's part of the summary.
+EigenPairs lowest_eigenpairs(const FreeSystem& s, const Eigen::MatrixXd& rigid, int n_solve,
+                             const ModalOptions& options, ModalSummary& summary) {
+  const double sigma = summary.shift;
+  ShiftInvertOperator op(s.k, s.m, sigma);
+  if (rigid.size() > 0) op.deflate(rigid);
+  Eigen::MatrixXd x_free(s.n_free, n_solve);
+  EigenPairs pairs;
+  pairs.lambda.resize(n_solve);
   if (n_solve > 0) {
-    const int ncv = std::min(n_free, options.subspace > 0 ? std::max(options.subspace, n_solve + 2)
-                                                          : std::max(4 * n_solve, n_solve + 30));
+    const int ncv =
+        std::min(s.n_free, options.subspace > 0 ? std::max(options.subspace, n_solve + 2)
+                                                : std::max(4 * n_solve, n_solve + 30));
     Spectra::SymEigsSolver<ShiftInvertOperator> solver(op, n_solve, ncv);
     solver.init();
     const Eigen::Index n_conv =
         solver.compute(Spectra::SortRule::LargestAlge, options.max_iterations, options.tolerance,
                        Spectra::SortRule::LargestAlge);
-    res.summary.iterations = static_cast<int>(solver.num_iterations());
-    res.summary.converged_pairs = static_cast<int>(n_conv);
+    summary.iterations = static_cast<int>(solver.num_iterations());
+    summary.converged_pairs = static_cast<int>(n_conv);
     if (solver.info() != Spectra::CompInfo::Successful || n_conv < n_solve)
       throw NumericalError("the eigen solver did not converge: " + std::to_string(n_conv) + " of " +
                            std::to_string(n_solve) + " modes after " +
@@ -157,127 +164,121 @@ ModalResult run_modal_analysis(const ShellModel& model, const ModalOptions& opti
                            " restarts (raise max_iterations or loosen the tolerance)");
     const Eigen::VectorXd mu = solver.eigenvalues();  // descending
     x_free = op.to_physical(solver.eigenvectors());
-    for (int i = 0; i < n_solve; ++i) lambda(i) = sigma + 1.0 / mu(i);
+    for (int i = 0; i < n_solve; ++i) pairs.lambda(i) = sigma + 1.0 / mu(i);
   }
-  res.summary.converged = true;
+  summary.converged = true;
 
-  // Back to all dofs.
-  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(n_dof, n_solve);
+  const int n_dof = static_cast<int>(s.full_to_free.size());
+  pairs.x = Eigen::MatrixXd::Zero(n_dof, n_solve);
   for (int d = 0; d < n_dof; ++d)
-    if (full_to_free[static_cast<std::size_t>(d)] >= 0)
-      x.row(d) = x_free.row(full_to_free[static_cast<std::size_t>(d)]);
+    if (s.full_to_free[static_cast<std::size_t>(d)] >= 0)
+      pairs.x.row(d) = x_free.row(s.full_to_free[static_cast<std::size_t>(d)]);
+  return pairs;
+}
 
-  const SparseMatrix& kf = model.stiffness;
-  const SparseMatrix& mf = model.mass;
-  Eigen::MatrixXd psi(n_dof, nev);
-  Eigen::VectorXd lam(nev);
+// max |lambda_rigid| / lambda_first_flexible. With deflation the rigid modes' Rayleigh quotients
+// against the first flexible eigenvalue; a mechanism (a part with no stiffness) shows as a first
+// flexible eigenvalue near zero (ratio at least 1).
+double rigid_to_flexible_ratio(const ShellModel& model, const Eigen::MatrixXd& rigid,
+                               const Eigen::VectorXd& lambda, const ModalOptions& options,
+                               bool deflate, double sigma) {
+  const int nr = options.rigid_modes;
   if (nr > 0 && deflate) {
-    // The rigid modes' Rayleigh quotients against the first flexible eigenvalue; a mechanism
-    // (a part with no stiffness) shows as a first flexible eigenvalue near zero.
     double worst = 0.0;
     for (int i = 0; i < 6; ++i)
-      worst = std::max(worst, std::abs(rigid.col(i).dot(kf * rigid.col(i))) /
-                                  rigid.col(i).dot(mf * rigid.col(i)));
+      worst = std::max(worst, std::abs(rigid.col(i).dot(model.stiffness * rigid.col(i))) /
+                                  rigid.col(i).dot(model.mass * rigid.col(i)));
     const double lam_flex = options.flexible_modes > 0 ? lambda(0) : 1.0;
-    res.summary.rigid_to_flexible_ratio = worst / std::abs(lam_flex);
+    double ratio = worst / std::abs(lam_flex);
     if (options.flexible_modes > 0 && lambda(0) < 1e-6 * std::abs(sigma))
-      res.summary.rigid_to_flexible_ratio = std::max(res.summary.rigid_to_flexible_ratio, 1.0);
-  } else if (nr > 0) {
+      ratio = std::max(ratio, 1.0);
+    return ratio;
+  }
+  if (nr > 0) {
     const double lam_flex = options.flexible_modes > 0 ? lambda(nr) : 1.0;
     double worst = 0.0;
     for (int i = 0; i < nr; ++i) worst = std::max(worst, std::abs(lambda(i)));
-    res.summary.rigid_to_flexible_ratio = worst / std::abs(lam_flex);
+    return worst / std::abs(lam_flex);
   }
-  if (deflate) {
-    // Canonical rigid modes; flexible ones projected M-orthogonal to them (already so up to
-    // round-off), then a Rayleigh-Ritz step on the projected space restores K- and
-    // M-orthogonality among the flexible modes.
-    const Eigen::MatrixXd& r = rigid;
-    const Eigen::MatrixXd mr = r.transpose() * (mf * r);
-    Eigen::MatrixXd xf = x;
-    if (options.flexible_modes > 0) {
-      xf -= r * mr.ldlt().solve(r.transpose() * (mf * xf));
-      const Eigen::MatrixXd kr = xf.transpose() * (kf * xf);
-      const Eigen::MatrixXd mrr = xf.transpose() * (mf * xf);
-      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(0.5 * (kr + kr.transpose()),
-                                                                     0.5 * (mrr + mrr.transpose()));
-      xf = xf * ritz.eigenvectors();
-      lam.tail(options.flexible_modes) = ritz.eigenvalues();
-    }
-    psi.leftCols(6) = r;
-    psi.rightCols(options.flexible_modes) = xf;
-    lam.head(6).setZero();
-    for (int i = 0; i < 6; ++i) {
-      res.kind.emplace_back(kRigidNames[i]);
-      res.normalisation.emplace_back("rigid");
-    }
-  } else {
-    psi = x;
-    lam = lambda;
-    for (int i = 0; i < nr; ++i) {
-      res.kind.emplace_back("rigid");
-      res.normalisation.emplace_back("mass");
-    }
-  }
+  return 0.0;
+}
 
-  // Flexible modes: unit displacement at the reference point in the reference direction; a mode
-  // with (almost) none there (a twist or horizontal bending at a centreline point) is scaled to a
-  // unit largest translation instead.
-  res.reference_node =
-      model.mesh.node_count() > 0 ? model.mesh.nearest_node(options.reference_point) : -1;
-  const bool rigid_replaced = deflate;
-  for (int j = (rigid_replaced ? 6 : nr); j < nev; ++j) {
-    Eigen::VectorXd v = psi.col(j);
-    double max_t = 0.0;
-    int max_i = 0;
-    for (int i = 0; i < v.size(); i += 6)
-      for (int c = 0; c < 3; ++c)
-        if (std::abs(v(i + c)) > max_t) {
-          max_t = std::abs(v(i + c));
-          max_i = i + c;
-        }
-    // "Unit displacement at the reference point" (seed section 5.2.2): the reference direction
-    // when the mode moves that way there, else the largest translation component there (a twist or
-    // a horizontal bending mode at a centreline point), else the largest translation anywhere.
-    double scale;
-    if (res.reference_node >= 0) {
-      const Eigen::Vector3d u_ref = v.segment<3>(6 * res.reference_node);
-      const double ref = u_ref(options.reference_direction);
-      int c_max = 0;
-      u_ref.cwiseAbs().maxCoeff(&c_max);
-      if (std::abs(ref) > 1e-3 * u_ref.norm() && u_ref.norm() > 1e-6 * max_t) {
-        scale = 1.0 / ref;
-        res.normalisation.emplace_back("reference");
-      } else if (u_ref.norm() > 1e-6 * max_t) {
-        scale = 1.0 / u_ref(c_max);
-        res.normalisation.emplace_back(std::string("reference_") + "xyz"[c_max]);
-      } else {
-        scale = 1.0 / v(max_i);
-        res.normalisation.emplace_back("max");
+// Canonical rigid modes; flexible ones projected M-orthogonal to them (already so up to
+// round-off), then a Rayleigh-Ritz step on the projected space restores K- and M-orthogonality
+// among the flexible modes. Fills the rigid modes' kind and normalisation.
+EigenPairs with_canonical_rigid_modes(const ShellModel& model, const Eigen::MatrixXd& r,
+                                      const EigenPairs& flexible, ModalResult& res) {
+  const SparseMatrix& kf = model.stiffness;
+  const SparseMatrix& mf = model.mass;
+  const int nf = static_cast<int>(flexible.x.cols());
+  EigenPairs out;
+  out.x.resize(flexible.x.rows(), 6 + nf);
+  out.lambda.resize(6 + nf);
+  const Eigen::MatrixXd mr = r.transpose() * (mf * r);
+  Eigen::MatrixXd xf = flexible.x;
+  if (nf > 0) {
+    xf -= r * mr.ldlt().solve(r.transpose() * (mf * xf));
+    const Eigen::MatrixXd kr = xf.transpose() * (kf * xf);
+    const Eigen::MatrixXd mrr = xf.transpose() * (mf * xf);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(0.5 * (kr + kr.transpose()),
+                                                                   0.5 * (mrr + mrr.transpose()));
+    xf = xf * ritz.eigenvectors();
+    out.lambda.tail(nf) = ritz.eigenvalues();
+  }
+  out.x.leftCols(6) = r;
+  out.x.rightCols(nf) = xf;
+  out.lambda.head(6).setZero();
+  for (int i = 0; i < 6; ++i) {
+    res.kind.emplace_back(kRigidNames[i]);
+    res.normalisation.emplace_back("rigid");
+  }
+  return out;
+}
+
+// "Unit displacement at the reference point" (seed section 5.2.2): the factor that makes the
+// reference direction 1 when the mode moves that way there, else the largest translation
+// component there (a twist or a horizontal bending mode at a centreline point), else the largest
+// translation anywhere. Appends the choice to `normalisation`.
+double reference_scale(const Eigen::VectorXd& v, int reference_node, int reference_direction,
+                       std::vector<std::string>& normalisation) {
+  double max_t = 0.0;
+  int max_i = 0;
+  for (int i = 0; i < v.size(); i += 6)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(v(i + c)) > max_t) {
+        max_t = std::abs(v(i + c));
+        max_i = i + c;
       }
-    } else {
-      scale = 1.0 / v(max_i);
-      res.normalisation.emplace_back("max");
+  if (reference_node >= 0) {
+    const Eigen::Vector3d u_ref = v.segment<3>(6 * reference_node);
+    const double ref = u_ref(reference_direction);
+    int c_max = 0;
+    u_ref.cwiseAbs().maxCoeff(&c_max);
+    if (std::abs(ref) > 1e-3 * u_ref.norm() && u_ref.norm() > 1e-6 * max_t) {
+      normalisation.emplace_back("reference");
+      return 1.0 / ref;
     }
-    psi.col(j) *= scale;
-    res.kind.emplace_back("flexible");
+    if (u_ref.norm() > 1e-6 * max_t) {
+      normalisation.emplace_back(std::string("reference_") + "xyz"[c_max]);
+      return 1.0 / u_ref(c_max);
+    }
   }
+  normalisation.emplace_back("max");
+  return 1.0 / v(max_i);
+}
 
-  res.shapes = psi;
-  res.modal_mass = psi.transpose() * (mf * psi);
-  res.modal_stiffness = psi.transpose() * (kf * psi);
-  res.omega.resize(nev);
-  for (int i = 0; i < nev; ++i) res.omega(i) = std::sqrt(std::max(lam(i), 0.0));
-
-  // Checks: residuals and M-orthogonality of the flexible modes.
+// Residuals ||K x - lambda M x|| (fixed dofs left out) of the modes not replaced by canonical
+// rigid ones, and the M-orthogonality error off the rigid block, into the summary.
+void check_modes(const ShellModel& model, const ModalOptions& options, const Eigen::VectorXd& lam,
+                 bool rigid_replaced, ModalResult& res) {
+  const int nev = static_cast<int>(lam.size()), nr = options.rigid_modes;
   for (int j = 0; j < nev; ++j) {
     if (j < nr && rigid_replaced) continue;
-    const Eigen::VectorXd kx = kf * psi.col(j);
-    const Eigen::VectorXd mx = mf * psi.col(j);
+    const Eigen::VectorXd kx = model.stiffness * res.shapes.col(j);
+    const Eigen::VectorXd mx = model.mass * res.shapes.col(j);
     const double nk = kx.norm();
     Eigen::VectorXd rvec = kx - lam(j) * mx;
-    if (constrained)
-      for (int d : options.fixed_dofs) rvec(d) = 0.0;
+    for (int d : options.fixed_dofs) rvec(d) = 0.0;
     const double scale = std::max(nk, std::abs(lam(j)) * mx.norm());
     if (scale > 0.0)
       res.summary.max_residual = std::max(res.summary.max_residual, rvec.norm() / scale);
@@ -290,15 +291,65 @@ ModalResult run_modal_analysis(const ShellModel& model, const ModalOptions& opti
         res.summary.max_orthogonality_error =
             std::max(res.summary.max_orthogonality_error, std::abs(res.modal_mass(i, j)) / d);
     }
+}
+
+std::string summary_message(int nev, int nr, const ModalSummary& s) {
+  std::string msg = "converged " + std::to_string(nev) + " modes in " +
+                    std::to_string(s.iterations) + " restarts";
+  if (nr > 0 && s.rigid_to_flexible_ratio > 1e-6)
+    msg += "; WARNING: the " + std::to_string(nr) +
+           " lowest eigenvalues are not clearly zero (ratio " +
+           std::to_string(s.rigid_to_flexible_ratio) +
+           " to the first flexible one): a mechanism or a supported model?";
+  return msg;
+}
+
+}  // namespace
+
+ModalResult run_modal_analysis(const ShellModel& model, const ModalOptions& options) {
+  options.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const FreeSystem sys = free_system(model, options);
+  const int nev = options.rigid_modes + options.flexible_modes;
+  check_mass(sys.m, nev);
+
+  ModalResult res;
+  res.rigid_modes = options.rigid_modes;
+  res.summary.shift = options.shift < 0.0 ? options.shift : automatic_shift(sys.k, sys.m);
+  const int nr = options.rigid_modes;
+  const bool deflate = nr == 6 && options.replace_rigid_modes && !sys.constrained;
+  const Eigen::MatrixXd rigid = deflate ? rigid_body_modes(model) : Eigen::MatrixXd();
+  EigenPairs modes =
+      lowest_eigenpairs(sys, rigid, deflate ? options.flexible_modes : nev, options, res.summary);
+  res.summary.rigid_to_flexible_ratio =
+      rigid_to_flexible_ratio(model, rigid, modes.lambda, options, deflate, res.summary.shift);
+  if (deflate) {
+    modes = with_canonical_rigid_modes(model, rigid, modes, res);
+  } else {
+    for (int i = 0; i < nr; ++i) {
+      res.kind.emplace_back("rigid");
+      res.normalisation.emplace_back("mass");
+    }
+  }
+
+  // Flexible modes: unit displacement at the reference point in the reference direction.
+  res.reference_node =
+      model.mesh.node_count() > 0 ? model.mesh.nearest_node(options.reference_point) : -1;
+  for (int j = (deflate ? 6 : nr); j < nev; ++j) {
+    modes.x.col(j) *= reference_scale(modes.x.col(j), res.reference_node,
+                                      options.reference_direction, res.normalisation);
+    res.kind.emplace_back("flexible");
+  }
+
+  res.shapes = modes.x;
+  res.modal_mass = modes.x.transpose() * (model.mass * modes.x);
+  res.modal_stiffness = modes.x.transpose() * (model.stiffness * modes.x);
+  res.omega.resize(nev);
+  for (int i = 0; i < nev; ++i) res.omega(i) = std::sqrt(std::max(modes.lambda(i), 0.0));
+  check_modes(model, options, modes.lambda, deflate, res);
   res.summary.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.summary.message = "converged " + std::to_string(nev) + " modes in " +
-                        std::to_string(res.summary.iterations) + " restarts";
-  if (nr > 0 && res.summary.rigid_to_flexible_ratio > 1e-6)
-    res.summary.message += "; WARNING: the " + std::to_string(nr) +
-                           " lowest eigenvalues are not clearly zero (ratio " +
-                           std::to_string(res.summary.rigid_to_flexible_ratio) +
-                           " to the first flexible one): a mechanism or a supported model?";
+  res.summary.message = summary_message(nev, nr, res.summary);
   return res;
 }
 

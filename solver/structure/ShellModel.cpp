@@ -62,16 +62,10 @@ struct FeTriangle {
   int element;  // mesh element it belongs to
 };
 
-}  // namespace
-
-ShellModel assemble_shell_model(SurfaceMesh mesh, std::vector<ShellSection> sections) {
-  check_input(mesh, sections);
-  ShellModel model;
-  model.mesh = std::move(mesh);
-  model.sections = std::move(sections);
+// Finite-element nodes: the mesh nodes, then a centre node for every quadrilateral, which is
+// split into four triangles about it. Fills model.fe_nodes and model.quad_centre.
+std::vector<FeTriangle> fe_triangles(ShellModel& model) {
   const SurfaceMesh& m = model.mesh;
-
-  // Finite-element nodes: the mesh nodes, then a centre node for every quadrilateral.
   int n_quads = 0;
   for (const MeshElement& el : m.elements) n_quads += el.is_triangle() ? 0 : 1;
   model.fe_nodes.resize(m.node_count() + n_quads, 3);
@@ -96,44 +90,80 @@ ShellModel assemble_shell_model(SurfaceMesh mesh, std::vector<ShellSection> sect
                            e});
     ++next;
   }
+  return triangles;
+}
 
-  // Block sparsity pattern (6 x 6 blocks between fe nodes that share a triangle), then the
-  // element matrices added in place: O(nnz) work and memory, no triplet list.
-  const int n_nodes = static_cast<int>(model.fe_nodes.rows());
-  std::vector<std::vector<int>> adj(static_cast<std::size_t>(n_nodes));
+// Block sparsity pattern: 6 x 6 blocks between fe nodes that share a triangle, column-major.
+struct BlockPattern {
+  std::vector<std::vector<int>> adj;  // per fe node: the fe nodes it couples to, ascending
+  std::vector<int> outer;             // n_dof + 1 column starts
+};
+
+BlockPattern block_pattern(const std::vector<FeTriangle>& triangles, int n_nodes) {
+  BlockPattern bp;
+  bp.adj.resize(static_cast<std::size_t>(n_nodes));
   for (const FeTriangle& t : triangles)
     for (int a : t.nodes)
-      for (int b : t.nodes) adj[static_cast<std::size_t>(b)].push_back(a);
-  for (auto& v : adj) {
+      for (int b : t.nodes) bp.adj[static_cast<std::size_t>(b)].push_back(a);
+  for (auto& v : bp.adj) {
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
   }
-  const int n_dof = model.dof_count();
-  std::vector<int> outer(static_cast<std::size_t>(n_dof) + 1, 0);
+  bp.outer.assign(static_cast<std::size_t>(6 * n_nodes) + 1, 0);
   for (int b = 0; b < n_nodes; ++b)
     for (int j = 0; j < 6; ++j)
-      outer[static_cast<std::size_t>(6 * b + j + 1)] =
-          outer[static_cast<std::size_t>(6 * b + j)] +
-          6 * static_cast<int>(adj[static_cast<std::size_t>(b)].size());
-  const std::size_t nnz = static_cast<std::size_t>(outer.back());
-  // K and M share the pattern; values are summed in place in their storage.
-  for (SparseMatrix* a : {&model.stiffness, &model.mass}) {
-    a->resize(n_dof, n_dof);
-    a->resizeNonZeros(static_cast<Eigen::Index>(nnz));
-    std::copy(outer.begin(), outer.end(), a->outerIndexPtr());
-    int* inner = a->innerIndexPtr();
-    for (int b = 0; b < n_nodes; ++b)
+      bp.outer[static_cast<std::size_t>(6 * b + j + 1)] =
+          bp.outer[static_cast<std::size_t>(6 * b + j)] +
+          6 * static_cast<int>(bp.adj[static_cast<std::size_t>(b)].size());
+  return bp;
+}
+
+// A with the pattern's storage, all values zero (K and M share the pattern; values are summed in
+// place in their storage).
+void allocate(SparseMatrix& a, const BlockPattern& bp) {
+  const int n_dof = static_cast<int>(bp.outer.size()) - 1;
+  const std::size_t nnz = static_cast<std::size_t>(bp.outer.back());
+  a.resize(n_dof, n_dof);
+  a.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  std::copy(bp.outer.begin(), bp.outer.end(), a.outerIndexPtr());
+  int* inner = a.innerIndexPtr();
+  for (std::size_t b = 0; b < bp.adj.size(); ++b)
+    for (int j = 0; j < 6; ++j) {
+      int p = bp.outer[6 * b + static_cast<std::size_t>(j)];
+      for (int nb : bp.adj[b])
+        for (int i = 0; i < 6; ++i) inner[p++] = 6 * nb + i;
+    }
+  std::fill_n(a.valuePtr(), nnz, 0.0);
+}
+
+// Adds one triangle's 18 x 18 stiffness and mass into the values of K and M.
+void scatter(const FeTriangle& tri, const Mat18& ke, const Mat18& me, const BlockPattern& bp,
+             double* kval, double* mval) {
+  for (int bb = 0; bb < 3; ++bb) {
+    const int b = tri.nodes[static_cast<std::size_t>(bb)];
+    const auto& nb = bp.adj[static_cast<std::size_t>(b)];
+    for (int aa = 0; aa < 3; ++aa) {
+      const int a = tri.nodes[static_cast<std::size_t>(aa)];
+      const int pos = static_cast<int>(std::lower_bound(nb.begin(), nb.end(), a) - nb.begin());
       for (int j = 0; j < 6; ++j) {
-        int p = outer[static_cast<std::size_t>(6 * b + j)];
-        for (int nb : adj[static_cast<std::size_t>(b)])
-          for (int i = 0; i < 6; ++i) inner[p++] = 6 * nb + i;
+        const std::size_t base =
+            static_cast<std::size_t>(bp.outer[static_cast<std::size_t>(6 * b + j)] + 6 * pos);
+        for (int i = 0; i < 6; ++i) {
+          kval[base + static_cast<std::size_t>(i)] += ke(6 * aa + i, 6 * bb + j);
+          mval[base + static_cast<std::size_t>(i)] += me(6 * aa + i, 6 * bb + j);
+        }
       }
-    std::fill_n(a->valuePtr(), nnz, 0.0);
+    }
   }
+}
+
+// Element matrices computed in parallel in chunks, added serially (in triangle order, so the sums
+// do not depend on the thread count). Throws InputError naming a degenerate element.
+void add_element_matrices(ShellModel& model, const std::vector<FeTriangle>& triangles,
+                          const BlockPattern& bp) {
+  const SurfaceMesh& m = model.mesh;
   double* kval = model.stiffness.valuePtr();
   double* mval = model.mass.valuePtr();
-
-  // Element matrices computed in parallel in chunks, added serially.
   const std::size_t chunk = 4096;
   std::vector<Mat18> ke(chunk), me(chunk);
   std::vector<char> bad(chunk);
@@ -162,24 +192,26 @@ ShellModel assemble_shell_model(SurfaceMesh mesh, std::vector<ShellSection> sect
         throw InputError(element_where(m, tri.element),
                          "is degenerate (zero area or coincident nodes)",
                          "remove it or fix its nodes");
-      for (int bb = 0; bb < 3; ++bb) {
-        const int b = tri.nodes[static_cast<std::size_t>(bb)];
-        const auto& nb = adj[static_cast<std::size_t>(b)];
-        for (int aa = 0; aa < 3; ++aa) {
-          const int a = tri.nodes[static_cast<std::size_t>(aa)];
-          const int pos = static_cast<int>(std::lower_bound(nb.begin(), nb.end(), a) - nb.begin());
-          for (int j = 0; j < 6; ++j) {
-            const std::size_t base =
-                static_cast<std::size_t>(outer[static_cast<std::size_t>(6 * b + j)] + 6 * pos);
-            for (int i = 0; i < 6; ++i) {
-              kval[base + static_cast<std::size_t>(i)] += ke[q](6 * aa + i, 6 * bb + j);
-              mval[base + static_cast<std::size_t>(i)] += me[q](6 * aa + i, 6 * bb + j);
-            }
-          }
-        }
-      }
+      scatter(tri, ke[q], me[q], bp, kval, mval);
     }
   }
+}
+
+}  // namespace
+
+ShellModel assemble_shell_model(SurfaceMesh mesh, std::vector<ShellSection> sections) {
+  check_input(mesh, sections);
+  ShellModel model;
+  model.mesh = std::move(mesh);
+  model.sections = std::move(sections);
+  const std::vector<FeTriangle> triangles = fe_triangles(model);
+
+  // The block pattern, then the element matrices added in place: O(nnz) work and memory, no
+  // triplet list.
+  const BlockPattern bp = block_pattern(triangles, static_cast<int>(model.fe_nodes.rows()));
+  allocate(model.stiffness, bp);
+  allocate(model.mass, bp);
+  add_element_matrices(model, triangles, bp);
   model.mass.prune(0.0);  // massless plates and drilling dofs: keep M's products cheap
   return model;
 }
