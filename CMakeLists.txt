@@ -35,6 +35,9 @@ include(FlexwaveLibrary)
 
 # One library per top folder; data flows core -> io -> structure -> fluid -> pipeline -> cli.
 flexwave_library(flexwave_core src/core DEPS Eigen3::Eigen)
+# core/Version.hpp: the version from project(VERSION), for everything that prints or writes it.
+configure_file(src/core/Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ONLY)
+target_include_directories(flexwave_core PUBLIC ${CMAKE_BINARY_DIR}/generated)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(assimp REQUIRED)  # STL/OBJ/PLY/OFF/glTF meshes (io/AssimpMeshReader.cpp)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)  # Capytaine-layout .nc (io/NetcdfWriter.cpp)
@@ -66,6 +69,7 @@ target_sources(flexwave_pipeline PRIVATE ${default_case_cpp})
 
 add_executable(flexwave src/cli/main.cpp)
 target_link_libraries(flexwave PRIVATE flexwave_pipeline CLI11::CLI11)
+install(TARGETS flexwave RUNTIME DESTINATION bin)
 
 if(FLEXWAVE_BUILD_TESTS)
   enable_testing()

@@ -112,6 +112,117 @@ struct MidsideNodes {
   }
 };
 
+void check_print_nodes(const SurfaceMesh& mesh, const std::vector<int>& print_nodes) {
+  for (const int node : print_nodes) {
+    if (node < 0 || node >= mesh.node_count()) {
+      throw InputError("CalculixDeckOptions.print_nodes",
+                       "node " + std::to_string(node) + " is not a mesh node",
+                       "give mesh node indices in [0, " + std::to_string(mesh.node_count()) + ")");
+    }
+  }
+}
+
+// The elements in ccx numbering (1-based): corners, then (quadratic) the mid-side nodes.
+struct CcxElements {
+  MidsideNodes midside;
+  std::vector<std::vector<int>> connectivity;  // per mesh element
+};
+
+CcxElements ccx_elements(const SurfaceMesh& mesh, bool quadratic) {
+  CcxElements out;
+  const int n_nodes = mesh.node_count();
+  out.connectivity.resize(mesh.element_count());
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const MeshElement& el = mesh.elements[e];
+    const int corners = el.node_count();
+    std::vector<int>& c = out.connectivity[e];
+    for (int k = 0; k < corners; ++k) c.push_back(el.nodes[k] + 1);
+    if (quadratic) {
+      for (int k = 0; k < corners; ++k) {
+        c.push_back(n_nodes + 1 + out.midside.of(el.nodes[k], el.nodes[(k + 1) % corners]));
+      }
+    }
+  }
+  return out;
+}
+
+// *NODE: the mesh nodes, then the mid-side nodes at their edges' midpoints.
+void write_nodes(std::ostream& os, const SurfaceMesh& mesh, const MidsideNodes& midside) {
+  const int n_nodes = mesh.node_count();
+  os << "*NODE\n";
+  for (int i = 0; i < n_nodes; ++i) {
+    os << i + 1 << ", " << number(mesh.nodes(i, 0)) << ", " << number(mesh.nodes(i, 1)) << ", "
+       << number(mesh.nodes(i, 2)) << "\n";
+  }
+  for (std::size_t m = 0; m < midside.edges.size(); ++m) {
+    const auto [a, b] = midside.edges[m];
+    const Eigen::RowVector3d p = 0.5 * (mesh.nodes.row(a) + mesh.nodes.row(b));
+    os << n_nodes + 1 + static_cast<int>(m) << ", " << number(p(0)) << ", " << number(p(1)) << ", "
+       << number(p(2)) << "\n";
+  }
+}
+
+// *ELEMENT blocks: per group, its quadrilaterals then its triangles, in an element set named
+// after the group. Returns which groups have elements.
+std::vector<bool> write_elements(std::ostream& os, const SurfaceMesh& mesh, const CcxElements& ccx,
+                                 bool quadratic) {
+  const char* quad_type = quadratic ? "S8R" : "S4";
+  const char* tri_type = quadratic ? "S6" : "S3";
+  std::vector<bool> group_used(mesh.group_names.size(), false);
+  for (std::size_t g = 0; g < mesh.group_names.size(); ++g) {
+    const std::string elset = upper(mesh.group_names[g]);
+    for (const bool triangles : {false, true}) {
+      bool header_written = false;
+      for (int e = 0; e < mesh.element_count(); ++e) {
+        const MeshElement& el = mesh.elements[e];
+        if (el.group != static_cast<int>(g) || el.is_triangle() != triangles) continue;
+        if (!header_written) {
+          os << "*ELEMENT, TYPE=" << (triangles ? tri_type : quad_type) << ", ELSET=" << elset
+             << "\n";
+          header_written = true;
+          group_used[g] = true;
+        }
+        os << e + 1;
+        for (const int node : ccx.connectivity[e]) os << ", " << node;
+        os << "\n";
+      }
+    }
+  }
+  return group_used;
+}
+
+// One material and one *SHELL SECTION per group that has elements.
+void write_sections(std::ostream& os, const SurfaceMesh& mesh,
+                    const std::vector<ShellSection>& sections,
+                    const std::vector<bool>& group_used) {
+  for (std::size_t g = 0; g < mesh.group_names.size(); ++g) {
+    if (!group_used[g]) continue;
+    const ShellSection& s = sections[g];
+    const std::string elset = upper(mesh.group_names[g]);
+    os << "*MATERIAL, NAME=M_" << elset << "\n";
+    os << "*ELASTIC\n" << number(s.youngs_modulus) << ", " << number(s.poisson_ratio) << "\n";
+    os << "*DENSITY\n" << number(s.density) << "\n";
+    os << "*SHELL SECTION, ELSET=" << elset << ", MATERIAL=M_" << elset << "\n";
+    os << number(s.thickness) << "\n";
+  }
+}
+
+// The print node set and the *FREQUENCY step.
+void write_step(std::ostream& os, const CalculixDeckOptions& options) {
+  if (!options.print_nodes.empty()) {
+    os << "*NSET, NSET=PRINT_NODES\n";
+    for (std::size_t k = 0; k < options.print_nodes.size(); ++k) {
+      os << options.print_nodes[k] + 1
+         << ((k % 8 == 7 || k + 1 == options.print_nodes.size()) ? "\n" : ", ");
+    }
+  }
+  os << "*STEP\n*FREQUENCY\n" << options.modes;
+  if (options.shift_hz > 0.0) os << ", " << number(options.shift_hz);
+  os << "\n";
+  if (!options.print_nodes.empty()) os << "*NODE PRINT, NSET=PRINT_NODES\nU\n";
+  os << "*END STEP\n";
+}
+
 }  // namespace
 
 void CalculixDeckOptions::validate() const {
@@ -137,95 +248,16 @@ void write_calculix_frequency_deck(std::ostream& os, const SurfaceMesh& mesh,
   check_group_names(mesh);
   check_sections(mesh, sections);
   check_elements(mesh);
-  for (const int node : options.print_nodes) {
-    if (node < 0 || node >= mesh.node_count()) {
-      throw InputError("CalculixDeckOptions.print_nodes",
-                       "node " + std::to_string(node) + " is not a mesh node",
-                       "give mesh node indices in [0, " + std::to_string(mesh.node_count()) + ")");
-    }
-  }
-
-  const int n_nodes = mesh.node_count();
-  const int n_elements = mesh.element_count();
-
-  // Connectivity in ccx numbering (1-based), corners then mid-side nodes.
-  MidsideNodes midside;
-  std::vector<std::vector<int>> connectivity(n_elements);
-  for (int e = 0; e < n_elements; ++e) {
-    const MeshElement& el = mesh.elements[e];
-    const int corners = el.node_count();
-    std::vector<int>& c = connectivity[e];
-    for (int k = 0; k < corners; ++k) c.push_back(el.nodes[k] + 1);
-    if (options.quadratic) {
-      for (int k = 0; k < corners; ++k) {
-        c.push_back(n_nodes + 1 + midside.of(el.nodes[k], el.nodes[(k + 1) % corners]));
-      }
-    }
-  }
+  check_print_nodes(mesh, options.print_nodes);
+  const CcxElements ccx = ccx_elements(mesh, options.quadratic);
 
   os << "*HEADING\n" << (options.title.empty() ? std::string("flexwave") : options.title) << "\n";
-  os << "** Free-free natural frequencies written by flexwave (io/CalculixDeck.cpp): " << n_nodes
-     << " mesh nodes, " << midside.edges.size() << " mid-side nodes, " << n_elements
-     << " elements, " << mesh.group_names.size() << " groups.\n";
-
-  os << "*NODE\n";
-  for (int i = 0; i < n_nodes; ++i) {
-    os << i + 1 << ", " << number(mesh.nodes(i, 0)) << ", " << number(mesh.nodes(i, 1)) << ", "
-       << number(mesh.nodes(i, 2)) << "\n";
-  }
-  for (std::size_t m = 0; m < midside.edges.size(); ++m) {
-    const auto [a, b] = midside.edges[m];
-    const Eigen::RowVector3d p = 0.5 * (mesh.nodes.row(a) + mesh.nodes.row(b));
-    os << n_nodes + 1 + static_cast<int>(m) << ", " << number(p(0)) << ", " << number(p(1)) << ", "
-       << number(p(2)) << "\n";
-  }
-
-  const char* quad_type = options.quadratic ? "S8R" : "S4";
-  const char* tri_type = options.quadratic ? "S6" : "S3";
-  std::vector<bool> group_used(mesh.group_names.size(), false);
-  for (std::size_t g = 0; g < mesh.group_names.size(); ++g) {
-    const std::string elset = upper(mesh.group_names[g]);
-    for (const bool triangles : {false, true}) {
-      bool header_written = false;
-      for (int e = 0; e < n_elements; ++e) {
-        const MeshElement& el = mesh.elements[e];
-        if (el.group != static_cast<int>(g) || el.is_triangle() != triangles) continue;
-        if (!header_written) {
-          os << "*ELEMENT, TYPE=" << (triangles ? tri_type : quad_type) << ", ELSET=" << elset
-             << "\n";
-          header_written = true;
-          group_used[g] = true;
-        }
-        os << e + 1;
-        for (const int node : connectivity[e]) os << ", " << node;
-        os << "\n";
-      }
-    }
-  }
-
-  for (std::size_t g = 0; g < mesh.group_names.size(); ++g) {
-    if (!group_used[g]) continue;
-    const ShellSection& s = sections[g];
-    const std::string elset = upper(mesh.group_names[g]);
-    os << "*MATERIAL, NAME=M_" << elset << "\n";
-    os << "*ELASTIC\n" << number(s.youngs_modulus) << ", " << number(s.poisson_ratio) << "\n";
-    os << "*DENSITY\n" << number(s.density) << "\n";
-    os << "*SHELL SECTION, ELSET=" << elset << ", MATERIAL=M_" << elset << "\n";
-    os << number(s.thickness) << "\n";
-  }
-
-  if (!options.print_nodes.empty()) {
-    os << "*NSET, NSET=PRINT_NODES\n";
-    for (std::size_t k = 0; k < options.print_nodes.size(); ++k) {
-      os << options.print_nodes[k] + 1
-         << ((k % 8 == 7 || k + 1 == options.print_nodes.size()) ? "\n" : ", ");
-    }
-  }
-  os << "*STEP\n*FREQUENCY\n" << options.modes;
-  if (options.shift_hz > 0.0) os << ", " << number(options.shift_hz);
-  os << "\n";
-  if (!options.print_nodes.empty()) os << "*NODE PRINT, NSET=PRINT_NODES\nU\n";
-  os << "*END STEP\n";
+  os << "** Free-free natural frequencies written by flexwave (io/CalculixDeck.cpp): "
+     << mesh.node_count() << " mesh nodes, " << ccx.midside.edges.size() << " mid-side nodes, "
+     << mesh.element_count() << " elements, " << mesh.group_names.size() << " groups.\n";
+  write_nodes(os, mesh, ccx.midside);
+  write_sections(os, mesh, sections, write_elements(os, mesh, ccx, options.quadratic));
+  write_step(os, options);
 }
 
 }  // namespace flexwave

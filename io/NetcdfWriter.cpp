@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 
 namespace flexwave {
 namespace {
@@ -70,6 +71,187 @@ class NcFile {
   int id_ = -1;
 };
 
+// The coordinates: frequencies ascending (Capytaine's order), directions in rad, dof names.
+struct Coordinates {
+  std::vector<std::size_t> order;  // the database's frequency index of each omega
+  std::vector<double> omega, period, wavenumber, wavelength, direction;
+  std::vector<std::string> dofs;
+};
+
+// Dimension ids.
+struct Dims {
+  int omega = -1, dir = -1, rad = -1, inf = -1, cplx = -1;
+};
+
+// Variable ids; the wave variables are -1 when the database has no headings (RAO: no motion).
+struct Vars {
+  int omega = -1, period = -1, k = -1, lambda = -1, dir = -1, rad = -1, inf = -1, cplx = -1;
+  int g = -1, rho = -1, depth = -1, speed = -1, body = -1;
+  int a = -1, b = -1, ex = -1, fk = -1, dif = -1, rao = -1, m = -1, c = -1;
+};
+
+Coordinates coordinates(const HydroDatabase& db, int n) {
+  Coordinates co;
+  co.order.resize(db.periods.size());
+  std::iota(co.order.begin(), co.order.end(), std::size_t{0});
+  std::sort(co.order.begin(), co.order.end(),
+            [&](std::size_t a, std::size_t b) { return db.periods[a] > db.periods[b]; });
+  for (std::size_t k : co.order) {
+    const double w = 2.0 * kPi / db.periods[k];
+    const double kw = w * w / db.gravity;  // deep water (the only depth we solve)
+    co.omega.push_back(w);
+    co.period.push_back(db.periods[k]);
+    co.wavenumber.push_back(kw);
+    co.wavelength.push_back(2.0 * kPi / kw);
+  }
+  for (double h : db.headings_deg) co.direction.push_back(h * kPi / 180.0);
+  for (int i = 0; i < n; ++i)
+    co.dofs.push_back(i < 6 ? capytaine_dof_name(i) : db.mode_names[static_cast<std::size_t>(i)]);
+  return co;
+}
+
+// The dimensions and the coordinate variables with their long names and units.
+Dims define_coordinates(NcFile& f, std::size_t nf, std::size_t nh, int n, Vars& v) {
+  Dims d;
+  d.omega = f.dim("omega", nf);
+  d.dir = f.dim("wave_direction", nh > 0 ? nh : 1);
+  d.rad = f.dim("radiating_dof", static_cast<std::size_t>(n));
+  d.inf = f.dim("influenced_dof", static_cast<std::size_t>(n));
+  d.cplx = f.dim("complex", 2);
+  const auto coordinate = [&](const char* name, int dim, const char* long_name, const char* units) {
+    const int id = f.var(name, NC_DOUBLE, {dim});
+    f.text(id, "long_name", long_name);
+    f.text(id, "units", units);
+    return id;
+  };
+  v.omega = coordinate("omega", d.omega, "Angular frequency", "rad/s");
+  v.period = coordinate("period", d.omega, "Period", "s");
+  v.k = coordinate("wavenumber", d.omega, "Angular wavenumber", "rad/m");
+  v.lambda = coordinate("wavelength", d.omega, "Wave length", "m");
+  v.dir = coordinate("wave_direction", d.dir, "Wave direction", "rad");
+  v.rad = f.var("radiating_dof", NC_STRING, {d.rad});
+  f.text(v.rad, "long_name", "Radiating DOF");
+  v.inf = f.var("influenced_dof", NC_STRING, {d.inf});
+  f.text(v.inf, "long_name", "Influenced DOF");
+  v.cplx = f.var("complex", NC_STRING, {d.cplx});
+  const auto scalar = [&](const char* name, const char* units) {
+    const int id = f.var(name, NC_DOUBLE, {});
+    f.text(id, "units", units);
+    return id;
+  };
+  v.g = scalar("g", "m/s^2");
+  v.rho = scalar("rho", "kg/m^3");
+  v.depth = scalar("water_depth", "m");
+  v.speed = scalar("forward_speed", "m/s");
+  v.body = f.var("body_name", NC_STRING, {});
+  return d;
+}
+
+// The data variables (added mass, damping, the exciting forces and the RAO where there are
+// headings, inertia and hydrostatic stiffness) and the global attributes.
+void define_data(NcFile& f, const Dims& d, const HydroDatabase& db, bool waves, Vars& v) {
+  const std::string coords =
+      "period wavenumber wavelength g rho water_depth forward_speed body_name";
+  const auto data = [&](const char* name, const std::vector<int>& dims, const char* long_name,
+                        const char* units) {
+    const int id = f.var(name, NC_DOUBLE, dims);
+    f.text(id, "long_name", long_name);
+    f.text(id, "units", units);
+    f.text(id, "coordinates", coords);
+    return id;
+  };
+  v.a = data("added_mass", {d.omega, d.rad, d.inf}, "Added mass", "SI");
+  v.b = data("radiation_damping", {d.omega, d.rad, d.inf}, "Radiation damping", "SI");
+  if (waves) {
+    const std::vector<int> wave_dims = {d.cplx, d.omega, d.dir, d.inf};
+    v.ex = data("excitation_force", wave_dims, "Excitation force", "N/m or N m/m");
+    v.fk = data("Froude_Krylov_force", wave_dims, "Froude Krylov force", "N/m or N m/m");
+    v.dif = data("diffraction_force", wave_dims, "Diffraction force", "N/m or N m/m");
+    if (!db.motion.empty())
+      v.rao = data("RAO", wave_dims, "Response amplitude operator", "m/m or rad/m");
+  }
+  v.m = data("inertia_matrix", {d.inf, d.rad}, "Inertia matrix", "SI");
+  v.c = data("hydrostatic_stiffness", {d.inf, d.rad}, "Hydrostatic stiffness", "SI");
+  f.text(NC_GLOBAL, "title", "flexwave hydrodynamic database in Capytaine's xarray layout");
+  f.text(NC_GLOBAL, "convention",
+         "phasors of exp(-i omega t) per m of wave amplitude; added_mass(omega, j, i) = A_ij, "
+         "the force in influenced dof i from radiating dof j; rigid dofs about (" +
+             std::to_string(db.reference_point.x()) + ", " +
+             std::to_string(db.reference_point.y()) + ", " +
+             std::to_string(db.reference_point.z()) + ") m");
+  f.text(NC_GLOBAL, "source", std::string("flexwave ") + kFlexwaveVersion);
+}
+
+void write_coordinates(NcFile& f, const Vars& v, const Coordinates& co, const HydroDatabase& db) {
+  f.doubles(v.omega, co.omega);
+  f.doubles(v.period, co.period);
+  f.doubles(v.k, co.wavenumber);
+  f.doubles(v.lambda, co.wavelength);
+  f.doubles(v.dir, !co.direction.empty() ? co.direction : std::vector<double>{0.0});
+  f.strings(v.rad, co.dofs);
+  f.strings(v.inf, co.dofs);
+  f.strings(v.cplx, {"re", "im"});
+  f.doubles(v.g, {db.gravity});
+  f.doubles(v.rho, {db.water_density});
+  f.doubles(v.depth, {std::isfinite(db.water_depth) ? db.water_depth
+                                                    : std::numeric_limits<double>::infinity()});
+  f.doubles(v.speed, {0.0});
+  f.strings(v.body, {db.body_name});
+}
+
+// A complex wave variable (complex, omega, wave_direction, influenced_dof): value(k, h, i) for
+// database frequency k, heading h, dof i.
+template <class Value>
+void write_complex(NcFile& f, int var, const std::vector<std::size_t>& order, std::size_t nh, int n,
+                   Value value) {
+  std::vector<double> x;
+  for (int part = 0; part < 2; ++part)
+    for (std::size_t k : order)
+      for (std::size_t h = 0; h < nh; ++h)
+        for (int i = 0; i < n; ++i) {
+          const std::complex<double> z = value(k, static_cast<Eigen::Index>(h), i);
+          x.push_back(part == 0 ? z.real() : z.imag());
+        }
+  f.doubles(var, x);
+}
+
+// Added mass and damping as (omega, radiating j, influenced i) = A_ij, the exciting forces and
+// the RAO, then the inertia and hydrostatic stiffness as (influenced i, radiating j).
+void write_data(NcFile& f, const Vars& v, const Coordinates& co, const HydroDatabase& db, int n) {
+  std::vector<double> a, b;
+  for (std::size_t k : co.order)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        a.push_back(db.added_mass[k](i, j));
+        b.push_back(db.damping[k](i, j));
+      }
+  f.doubles(v.a, a);
+  f.doubles(v.b, b);
+  const std::size_t nh = db.headings_deg.size();
+  if (nh > 0) {
+    write_complex(f, v.ex, co.order, nh, n, [&](std::size_t k, Eigen::Index h, int i) {
+      return db.excitation_pressure[k](i, h);
+    });
+    write_complex(f, v.fk, co.order, nh, n, [&](std::size_t k, Eigen::Index h, int i) {
+      return db.excitation_froude_krylov[k](i, h);
+    });
+    write_complex(f, v.dif, co.order, nh, n, [&](std::size_t k, Eigen::Index h, int i) {
+      return db.excitation_pressure[k](i, h) - db.excitation_froude_krylov[k](i, h);
+    });
+    if (v.rao >= 0)
+      write_complex(f, v.rao, co.order, nh, n,
+                    [&](std::size_t k, Eigen::Index h, int i) { return db.motion[k](i, h); });
+  }
+  std::vector<double> m, c;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      m.push_back(db.mass(i, j));
+      c.push_back(db.restoring(i, j));
+    }
+  f.doubles(v.m, m);
+  f.doubles(v.c, c);
+}
+
 }  // namespace
 
 const char* capytaine_dof_name(int i) {
@@ -81,165 +263,22 @@ void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path,
                   const NetcdfOptions& opt) {
   db.validate();
   const int n = opt.rigid_only ? 6 : db.modes();
-  const std::size_t nf = db.periods.size(), nh = db.headings_deg.size();
-  const bool waves = nh > 0;
+  const bool waves = !db.headings_deg.empty();
   if (waves && (db.excitation_pressure.empty() || db.excitation_froude_krylov.empty()))
     throw InputError(path.string(),
                      "the database has headings but no pressure or Froude-Krylov "
                      "exciting forces (Capytaine's layout needs both)");
   std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
   const std::filesystem::path tmp = path.string() + ".tmp";
-
-  // Frequencies ascending (Capytaine's order).
-  std::vector<std::size_t> order(nf);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return db.periods[a] > db.periods[b]; });
-  std::vector<double> omega, period, wavenumber, wavelength, direction;
-  for (std::size_t k : order) {
-    const double w = 2.0 * kPi / db.periods[k];
-    const double kw = w * w / db.gravity;  // deep water (the only depth we solve)
-    omega.push_back(w);
-    period.push_back(db.periods[k]);
-    wavenumber.push_back(kw);
-    wavelength.push_back(2.0 * kPi / kw);
-  }
-  for (double h : db.headings_deg) direction.push_back(h * kPi / 180.0);
-  std::vector<std::string> dofs;
-  for (int i = 0; i < n; ++i)
-    dofs.push_back(i < 6 ? capytaine_dof_name(i) : db.mode_names[static_cast<std::size_t>(i)]);
-
+  const Coordinates co = coordinates(db, n);
   {
     NcFile f(tmp);
-    const int d_omega = f.dim("omega", nf);
-    const int d_dir = f.dim("wave_direction", nh > 0 ? nh : 1);
-    const int d_rad = f.dim("radiating_dof", static_cast<std::size_t>(n));
-    const int d_inf = f.dim("influenced_dof", static_cast<std::size_t>(n));
-    const int d_cplx = f.dim("complex", 2);
-    const std::string coords =
-        "period wavenumber wavelength g rho water_depth forward_speed body_name";
-
-    const int v_omega = f.var("omega", NC_DOUBLE, {d_omega});
-    f.text(v_omega, "long_name", "Angular frequency");
-    f.text(v_omega, "units", "rad/s");
-    const int v_period = f.var("period", NC_DOUBLE, {d_omega});
-    f.text(v_period, "long_name", "Period");
-    f.text(v_period, "units", "s");
-    const int v_k = f.var("wavenumber", NC_DOUBLE, {d_omega});
-    f.text(v_k, "long_name", "Angular wavenumber");
-    f.text(v_k, "units", "rad/m");
-    const int v_lambda = f.var("wavelength", NC_DOUBLE, {d_omega});
-    f.text(v_lambda, "long_name", "Wave length");
-    f.text(v_lambda, "units", "m");
-    const int v_dir = f.var("wave_direction", NC_DOUBLE, {d_dir});
-    f.text(v_dir, "long_name", "Wave direction");
-    f.text(v_dir, "units", "rad");
-    const int v_rad = f.var("radiating_dof", NC_STRING, {d_rad});
-    f.text(v_rad, "long_name", "Radiating DOF");
-    const int v_inf = f.var("influenced_dof", NC_STRING, {d_inf});
-    f.text(v_inf, "long_name", "Influenced DOF");
-    const int v_cplx = f.var("complex", NC_STRING, {d_cplx});
-    const int v_g = f.var("g", NC_DOUBLE, {});
-    f.text(v_g, "units", "m/s^2");
-    const int v_rho = f.var("rho", NC_DOUBLE, {});
-    f.text(v_rho, "units", "kg/m^3");
-    const int v_depth = f.var("water_depth", NC_DOUBLE, {});
-    f.text(v_depth, "units", "m");
-    const int v_speed = f.var("forward_speed", NC_DOUBLE, {});
-    f.text(v_speed, "units", "m/s");
-    const int v_body = f.var("body_name", NC_STRING, {});
-
-    const auto data = [&](const char* name, const std::vector<int>& dims, const char* long_name,
-                          const char* units) {
-      const int v = f.var(name, NC_DOUBLE, dims);
-      f.text(v, "long_name", long_name);
-      f.text(v, "units", units);
-      f.text(v, "coordinates", coords);
-      return v;
-    };
-    const int v_a = data("added_mass", {d_omega, d_rad, d_inf}, "Added mass", "SI");
-    const int v_b = data("radiation_damping", {d_omega, d_rad, d_inf}, "Radiation damping", "SI");
-    int v_ex = -1, v_fk = -1, v_dif = -1, v_rao = -1;
-    if (waves) {
-      v_ex = data("excitation_force", {d_cplx, d_omega, d_dir, d_inf}, "Excitation force",
-                  "N/m or N m/m");
-      v_fk = data("Froude_Krylov_force", {d_cplx, d_omega, d_dir, d_inf}, "Froude Krylov force",
-                  "N/m or N m/m");
-      v_dif = data("diffraction_force", {d_cplx, d_omega, d_dir, d_inf}, "Diffraction force",
-                   "N/m or N m/m");
-      if (!db.motion.empty())
-        v_rao = data("RAO", {d_cplx, d_omega, d_dir, d_inf}, "Response amplitude operator",
-                     "m/m or rad/m");
-    }
-    const int v_m = data("inertia_matrix", {d_inf, d_rad}, "Inertia matrix", "SI");
-    const int v_c = data("hydrostatic_stiffness", {d_inf, d_rad}, "Hydrostatic stiffness", "SI");
-    f.text(NC_GLOBAL, "title", "flexwave hydrodynamic database in Capytaine's xarray layout");
-    f.text(NC_GLOBAL, "convention",
-           "phasors of exp(-i omega t) per m of wave amplitude; added_mass(omega, j, i) = A_ij, "
-           "the force in influenced dof i from radiating dof j; rigid dofs about (" +
-               std::to_string(db.reference_point.x()) + ", " +
-               std::to_string(db.reference_point.y()) + ", " +
-               std::to_string(db.reference_point.z()) + ") m");
-    f.text(NC_GLOBAL, "source", "flexwave 0.1.0");
+    Vars v;
+    const Dims d = define_coordinates(f, db.periods.size(), db.headings_deg.size(), n, v);
+    define_data(f, d, db, waves, v);
     check(nc_enddef(f.id()), tmp, "leaving define mode");
-
-    f.doubles(v_omega, omega);
-    f.doubles(v_period, period);
-    f.doubles(v_k, wavenumber);
-    f.doubles(v_lambda, wavelength);
-    f.doubles(v_dir, waves ? direction : std::vector<double>{0.0});
-    f.strings(v_rad, dofs);
-    f.strings(v_inf, dofs);
-    f.strings(v_cplx, {"re", "im"});
-    f.doubles(v_g, {db.gravity});
-    f.doubles(v_rho, {db.water_density});
-    f.doubles(v_depth, {std::isfinite(db.water_depth) ? db.water_depth
-                                                      : std::numeric_limits<double>::infinity()});
-    f.doubles(v_speed, {0.0});
-    f.strings(v_body, {db.body_name});
-
-    std::vector<double> a, b;
-    for (std::size_t k : order)
-      for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-          a.push_back(db.added_mass[k](i, j));
-          b.push_back(db.damping[k](i, j));
-        }
-    f.doubles(v_a, a);
-    f.doubles(v_b, b);
-    if (waves) {
-      const auto complex_var = [&](int v, auto value) {  // value(k, h, i) -> complex
-        std::vector<double> x;
-        for (int part = 0; part < 2; ++part)
-          for (std::size_t k : order)
-            for (std::size_t h = 0; h < nh; ++h)
-              for (int i = 0; i < n; ++i) {
-                const std::complex<double> z = value(k, static_cast<Eigen::Index>(h), i);
-                x.push_back(part == 0 ? z.real() : z.imag());
-              }
-        f.doubles(v, x);
-      };
-      complex_var(v_ex, [&](std::size_t k, Eigen::Index h, int i) {
-        return db.excitation_pressure[k](i, h);
-      });
-      complex_var(v_fk, [&](std::size_t k, Eigen::Index h, int i) {
-        return db.excitation_froude_krylov[k](i, h);
-      });
-      complex_var(v_dif, [&](std::size_t k, Eigen::Index h, int i) {
-        return db.excitation_pressure[k](i, h) - db.excitation_froude_krylov[k](i, h);
-      });
-      if (v_rao >= 0)
-        complex_var(v_rao,
-                    [&](std::size_t k, Eigen::Index h, int i) { return db.motion[k](i, h); });
-    }
-    std::vector<double> m, c;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        m.push_back(db.mass(i, j));
-        c.push_back(db.restoring(i, j));
-      }
-    f.doubles(v_m, m);
-    f.doubles(v_c, c);
+    write_coordinates(f, v, co, db);
+    write_data(f, v, co, db, n);
     f.close();
   }
   std::error_code ec;

@@ -83,10 +83,17 @@ std::filesystem::path with_ext(const std::filesystem::path& stem, const char* ex
   return std::filesystem::path(stem.string() + ext);
 }
 
-// Reads a .2/.3/.4 file into per-period tables (period/heading indices shared with db).
-void read_forces(const std::filesystem::path& p, HydroDatabase& db, const WamitReadOptions& o,
-                 bool omega_first, std::vector<Eigen::MatrixXcd>& table, bool motion,
-                 std::vector<double>& periods, std::vector<double>& headings, int& n) {
+// What the files of one WAMIT run share: the periods and headings met so far (indices into these
+// are shared by all files) and the number of modes.
+struct WamitGrid {
+  bool omega_first = false;  // IPEROUT=2: the first column is omega (rad/s), not the period
+  std::vector<double> periods, headings;
+  int n = 0;
+};
+
+// Reads a .2/.3/.4 file into per-period tables, n x headings each, in our units and phasors.
+std::vector<Eigen::MatrixXcd> read_forces(const std::filesystem::path& p, const WamitReadOptions& o,
+                                          bool motion, WamitGrid& grid) {
   const std::vector<NumericRow> rows = numeric_rows(p, 5);
   struct Entry {
     std::size_t k, h;
@@ -96,14 +103,14 @@ void read_forces(const std::filesystem::path& p, HydroDatabase& db, const WamitR
   std::vector<Entry> entries;
   for (const NumericRow& r : rows) {
     double t = r.v[0];
-    if (omega_first) t = 2.0 * kPi / t;
+    if (grid.omega_first) t = 2.0 * kPi / t;
     if (!(t > 0.0))
       throw InputError(p.string() + ":" + std::to_string(r.line), "period must be positive");
-    const std::size_t k = find_add(periods, t);
-    const std::size_t h = find_add(headings, r.v[1]);
+    const std::size_t k = find_add(grid.periods, t);
+    const std::size_t h = find_add(grid.headings, r.v[1]);
     const int i = mode_index(r.v[2], p, r.line);
     require_unit_length(o, i, p);
-    n = std::max(n, i + 1);
+    grid.n = std::max(grid.n, i + 1);
     // WAMIT's phasor (e^{+i omega t}) from Re, Im (or modulus and phase) and back to ours.
     std::complex<double> w = r.v.size() >= 7 ? std::complex<double>(r.v[5], r.v[6])
                                              : std::polar(r.v[3], r.v[4] * kPi / 180.0);
@@ -112,10 +119,11 @@ void read_forces(const std::filesystem::path& p, HydroDatabase& db, const WamitR
                : o.water_density * o.gravity * length_power(o.length_scale, rot(i) ? 3 : 2);
     entries.push_back({k, h, i, std::conj(w) * scale});
   }
-  (void)db;
-  table.assign(periods.size(), Eigen::MatrixXcd());
-  for (auto& m : table) m = Eigen::MatrixXcd::Zero(n, static_cast<Eigen::Index>(headings.size()));
+  std::vector<Eigen::MatrixXcd> table(grid.periods.size(), Eigen::MatrixXcd());
+  for (auto& m : table)
+    m = Eigen::MatrixXcd::Zero(grid.n, static_cast<Eigen::Index>(grid.headings.size()));
   for (const Entry& e : entries) table[e.k](e.i, static_cast<Eigen::Index>(e.h)) = e.z;
+  return table;
 }
 
 std::string lower(std::string s) {
@@ -123,14 +131,9 @@ std::string lower(std::string s) {
   return s;
 }
 
-}  // namespace
-
-HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptions& o) {
-  std::filesystem::path stem = path;
-  stem.replace_extension();
-  const std::filesystem::path p1 = with_ext(stem, ".1");
-  if (!std::filesystem::exists(p1))
-    throw InputError(p1.string(), "not found", "a WAMIT reference needs at least its .1 file");
+// IPEROUT of the .cfg beside the files: true for 2 (frequencies), false for 1 (periods) or no
+// .cfg; throws InputError for 3 (wavenumbers).
+bool frequencies_first(const std::filesystem::path& stem) {
   bool omega_first = false;
   if (std::ifstream cfg(with_ext(stem, ".cfg")); cfg) {
     std::string line;
@@ -144,26 +147,25 @@ HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptio
                          "write the files with IPEROUT=1 (periods) or 2 (frequencies)");
     }
   }
-  HydroDatabase db;
-  db.body_name = stem.filename().string();
-  db.water_density = o.water_density;
-  db.gravity = o.gravity;
-  const double rho = o.water_density, l = o.length_scale;
+  return omega_first;
+}
 
-  // .1
-  const std::vector<NumericRow> rows1 = numeric_rows(p1, 4);
-  int n = 0;
-  std::vector<double> periods, headings;
-  struct AB {
-    int k;  // -2 = A(0), -1 = A(inf), else period index
-    int i, j;
-    double a, b;
-  };
-  std::vector<AB> ab;
-  for (const NumericRow& r : rows1) {
+// One entry of the .1 file, dimensional.
+struct AddedMassEntry {
+  int k;  // -2 = A(0), -1 = A(inf), else period index
+  int i, j;
+  double a, b;
+};
+
+// The .1 file: A (and B at finite periods) made dimensional, Abar = A / (rho L^k).
+std::vector<AddedMassEntry> read_added_mass(const std::filesystem::path& p1,
+                                            const WamitReadOptions& o, WamitGrid& grid) {
+  const double rho = o.water_density, l = o.length_scale;
+  std::vector<AddedMassEntry> ab;
+  for (const NumericRow& r : numeric_rows(p1, 4)) {
     const int i = mode_index(r.v[1], p1, r.line), j = mode_index(r.v[2], p1, r.line);
     require_unit_length(o, std::max(i, j), p1);
-    n = std::max({n, i + 1, j + 1});
+    grid.n = std::max({grid.n, i + 1, j + 1});
     const int k_len = 3 + (rot(i) ? 1 : 0) + (rot(j) ? 1 : 0);
     const double s = rho * length_power(l, k_len);
     const double per = r.v[0];
@@ -175,38 +177,23 @@ HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptio
       if (r.v.size() < 5)
         throw InputError(p1.string() + ":" + std::to_string(r.line),
                          "a finite period's row needs PER I J A B (5 fields)");
-      const double t = omega_first ? 2.0 * kPi / per : per;
+      const double t = grid.omega_first ? 2.0 * kPi / per : per;
       const double w = 2.0 * kPi / t;
-      const int k = static_cast<int>(find_add(periods, t));
+      const int k = static_cast<int>(find_add(grid.periods, t));
       // B: Bbar = B / (rho L^k omega), omega made dimensionless by sqrt(g/L) only for L != 1:
       // with our ULEN = 1 files the omega is the dimensional one, as WAMIT's definition.
       ab.push_back({k, i, j, r.v[3] * s, r.v[4] * s * w});
     }
   }
-  if (n < 6) n = 6;
-  const auto zero = [&] { return Eigen::MatrixXd::Zero(n, n).eval(); };
+  return ab;
+}
 
-  // .3 (else .2), .4: periods must be those of .1.
-  std::vector<Eigen::MatrixXcd> haskind, pressure, motion;
-  int nf = n;
-  const std::size_t np1 = periods.size();
-  if (std::filesystem::exists(with_ext(stem, ".2")))
-    read_forces(with_ext(stem, ".2"), db, o, omega_first, haskind, false, periods, headings, nf);
-  if (std::filesystem::exists(with_ext(stem, ".3")))
-    read_forces(with_ext(stem, ".3"), db, o, omega_first, pressure, false, periods, headings, nf);
-  if (std::filesystem::exists(with_ext(stem, ".4")))
-    read_forces(with_ext(stem, ".4"), db, o, omega_first, motion, true, periods, headings, nf);
-  if (periods.size() != np1)
-    throw InputError(stem.string() + ".*",
-                     "the force or RAO files have periods that the .1 file does not have");
-  n = std::max(n, nf);
-  db.mode_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-  for (int j = 6; j < n; ++j) db.mode_names.push_back("mode_" + std::to_string(j + 1));
-  db.periods = periods;
-  db.headings_deg = headings;
-  db.added_mass.assign(periods.size(), zero());
-  db.damping.assign(periods.size(), zero());
-  for (const AB& e : ab) {
+// Added mass and damping per period, A(0) and A(inf) where given, n x n.
+void fill_added_mass(HydroDatabase& db, const std::vector<AddedMassEntry>& ab, int n) {
+  const auto zero = [&] { return Eigen::MatrixXd::Zero(n, n).eval(); };
+  db.added_mass.assign(db.periods.size(), zero());
+  db.damping.assign(db.periods.size(), zero());
+  for (const AddedMassEntry& e : ab) {
     if (e.k == -2) {
       if (!db.added_mass_zero_frequency) db.added_mass_zero_frequency = zero();
       (*db.added_mass_zero_frequency)(e.i, e.j) = e.a;
@@ -218,21 +205,20 @@ HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptio
       db.damping[static_cast<std::size_t>(e.k)](e.i, e.j) = e.b;
     }
   }
-  const auto resize = [&](std::vector<Eigen::MatrixXcd>& t) {
-    for (auto& m : t) {
-      Eigen::MatrixXcd x = Eigen::MatrixXcd::Zero(n, static_cast<Eigen::Index>(headings.size()));
-      x.topLeftCorner(m.rows(), m.cols()) = m;
-      m = x;
-    }
-  };
-  resize(haskind);
-  resize(pressure);
-  resize(motion);
-  db.excitation_haskind = haskind;
-  db.excitation_pressure = pressure;
-  db.motion = motion;
+}
 
-  // XBODY from the .out, when there is one: the point the rigid modes refer to (BEMIO's CG).
+// Every table padded with zeros to n x nh (a file read early may know fewer modes or headings).
+std::vector<Eigen::MatrixXcd> padded(std::vector<Eigen::MatrixXcd> t, int n, std::size_t nh) {
+  for (auto& m : t) {
+    Eigen::MatrixXcd x = Eigen::MatrixXcd::Zero(n, static_cast<Eigen::Index>(nh));
+    x.topLeftCorner(m.rows(), m.cols()) = m;
+    m = x;
+  }
+  return t;
+}
+
+// XBODY from the .out, when there is one: the point the rigid modes refer to (BEMIO's CG).
+void read_reference_point(const std::filesystem::path& stem, HydroDatabase& db) {
   if (std::ifstream out(with_ext(stem, ".out")); out) {
     std::string line;
     while (std::getline(out, line)) {
@@ -245,23 +231,68 @@ HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptio
       break;
     }
   }
+}
 
-  // .hst
-  db.restoring = zero();
-  db.mass = zero();
-  if (std::filesystem::exists(with_ext(stem, ".hst"))) {
-    const std::filesystem::path ph = with_ext(stem, ".hst");
-    for (const NumericRow& r : numeric_rows(ph, 3)) {
-      const int i = mode_index(r.v[0], ph, r.line), j = mode_index(r.v[1], ph, r.line);
-      if (i >= n || j >= n)
-        throw InputError(ph.string() + ":" + std::to_string(r.line),
-                         "mode " + std::to_string(std::max(i, j) + 1) + " beyond the " +
-                             std::to_string(n) + " modes of the .1 file");
-      require_unit_length(o, std::max(i, j), ph);
-      db.restoring(i, j) =
-          r.v[2] * rho * o.gravity * length_power(l, 2 + (rot(i) ? 1 : 0) + (rot(j) ? 1 : 0));
-    }
+// The .hst: C = Cbar rho g L^k, n x n (zero without the file).
+Eigen::MatrixXd read_restoring(const std::filesystem::path& stem, const WamitReadOptions& o,
+                               int n) {
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, n);
+  if (!std::filesystem::exists(with_ext(stem, ".hst"))) return c;
+  const std::filesystem::path ph = with_ext(stem, ".hst");
+  for (const NumericRow& r : numeric_rows(ph, 3)) {
+    const int i = mode_index(r.v[0], ph, r.line), j = mode_index(r.v[1], ph, r.line);
+    if (i >= n || j >= n)
+      throw InputError(ph.string() + ":" + std::to_string(r.line),
+                       "mode " + std::to_string(std::max(i, j) + 1) + " beyond the " +
+                           std::to_string(n) + " modes of the .1 file");
+    require_unit_length(o, std::max(i, j), ph);
+    c(i, j) = r.v[2] * o.water_density * o.gravity *
+              length_power(o.length_scale, 2 + (rot(i) ? 1 : 0) + (rot(j) ? 1 : 0));
   }
+  return c;
+}
+
+}  // namespace
+
+HydroDatabase read_wamit(const std::filesystem::path& path, const WamitReadOptions& o) {
+  std::filesystem::path stem = path;
+  stem.replace_extension();
+  const std::filesystem::path p1 = with_ext(stem, ".1");
+  if (!std::filesystem::exists(p1))
+    throw InputError(p1.string(), "not found", "a WAMIT reference needs at least its .1 file");
+  WamitGrid grid;
+  grid.omega_first = frequencies_first(stem);
+  HydroDatabase db;
+  db.body_name = stem.filename().string();
+  db.water_density = o.water_density;
+  db.gravity = o.gravity;
+  const std::vector<AddedMassEntry> ab = read_added_mass(p1, o, grid);
+  if (grid.n < 6) grid.n = 6;
+
+  // .3 (else .2), .4: periods must be those of .1.
+  std::vector<Eigen::MatrixXcd> haskind, pressure, motion;
+  const std::size_t np1 = grid.periods.size();
+  if (std::filesystem::exists(with_ext(stem, ".2")))
+    haskind = read_forces(with_ext(stem, ".2"), o, false, grid);
+  if (std::filesystem::exists(with_ext(stem, ".3")))
+    pressure = read_forces(with_ext(stem, ".3"), o, false, grid);
+  if (std::filesystem::exists(with_ext(stem, ".4")))
+    motion = read_forces(with_ext(stem, ".4"), o, true, grid);
+  if (grid.periods.size() != np1)
+    throw InputError(stem.string() + ".*",
+                     "the force or RAO files have periods that the .1 file does not have");
+  const int n = grid.n;
+  db.mode_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int j = 6; j < n; ++j) db.mode_names.push_back("mode_" + std::to_string(j + 1));
+  db.periods = grid.periods;
+  db.headings_deg = grid.headings;
+  fill_added_mass(db, ab, n);
+  db.excitation_haskind = padded(std::move(haskind), n, grid.headings.size());
+  db.excitation_pressure = padded(std::move(pressure), n, grid.headings.size());
+  db.motion = padded(std::move(motion), n, grid.headings.size());
+  read_reference_point(stem, db);
+  db.restoring = read_restoring(stem, o, n);
+  db.mass = Eigen::MatrixXd::Zero(n, n);
   return db;
 }
 

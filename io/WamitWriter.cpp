@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
 
 namespace flexwave {
@@ -188,16 +189,18 @@ std::string wamit_cfg_text(const HydroDatabase& db) {
   return os.str();
 }
 
-std::string wamit_out_text(const HydroDatabase& db) {
-  std::ostringstream os;
-  const int n = db.modes();
-  const double rho = db.water_density, g = db.gravity;
-  const std::string rule(72, '-'), stars(72, '*');
-  const std::vector<std::size_t> order = descending(db.periods);
-  os << " " << rule << "\n\n";
-  os << "                        WAMIT-format report written by flexwave 0.1.0\n";
+namespace {
+
+const std::string kRule(72, '-'), kStars(72, '*');
+
+// The .out file's POTEN part: title, input file, the periods run, gravity and depth.
+void write_out_run_header(std::ostream& os, const HydroDatabase& db,
+                          const std::vector<std::size_t>& order) {
+  os << " " << kRule << "\n\n";
+  os << "                        WAMIT-format report written by flexwave " << kFlexwaveVersion
+     << "\n";
   os << "     (not a WAMIT run: a panel solution of flexwave in WAMIT's layout, ULEN = 1)\n\n";
-  os << " " << rule << "\n\n";
+  os << " " << kRule << "\n\n";
   os << " Low-order panel method  (ILOWHI=0)\n\n";
   os << " Input from Geometric Data File:         " << db.body_name << ".gdf\n";
   os << " " << (db.description.empty() ? db.body_name : db.description) << "\n\n";
@@ -208,11 +211,18 @@ std::string wamit_out_text(const HydroDatabase& db) {
   for (std::size_t k : order)
     os << format("  %9.4f    00:00:00         -1      -1\n", db.periods[k]);
   os << "\n";
-  os << format(" Gravity:     %.6f                Length scale:        %.5f\n", g, 1.0);
+  os << format(" Gravity:     %.6f                Length scale:        %.5f\n", db.gravity, 1.0);
   if (std::isfinite(db.water_depth))
-    os << format(" Water depth:  %14.5f    Water density:  %14.5f\n", db.water_depth, rho);
+    os << format(" Water depth:  %14.5f    Water density:  %14.5f\n", db.water_depth,
+                 db.water_density);
   else
-    os << format(" Water depth:        infinite    Water density:  %14.5f\n", rho);
+    os << format(" Water depth:        infinite    Water density:  %14.5f\n", db.water_density);
+}
+
+// BODY PARAMETERS: reference point, volume, centres of buoyancy and gravity relative to it, the
+// restoring coefficients / (rho g), the rigid-body mass matrix; then the FORCE part's header.
+void write_out_body(std::ostream& os, const HydroDatabase& db) {
+  const double rho = db.water_density, g = db.gravity;
   os << "\n BODY PARAMETERS:\n\n";
   const Eigen::Vector3d& x0 = db.reference_point;
   os << format(" XBODY = %12.6f YBODY = %12.6f ZBODY = %12.6f PHIBODY =   0.0\n", x0.x(), x0.y(),
@@ -235,60 +245,82 @@ std::string wamit_out_text(const HydroDatabase& db) {
   if (db.generalized_modes() > 0)
     os << "\n Generalized modes: " << db.generalized_modes() << " (NEWMDS in " << db.body_name
        << ".cfg; mass, damping, stiffness in " << db.body_name << ".mmx)\n";
-  os << "\n\n " << rule << "\n";
+  os << "\n\n " << kRule << "\n";
   os << "                            Output from  WAMIT\n";
-  os << " " << rule << "\n";
+  os << " " << kRule << "\n";
   os << " FORCE run date and starting time:                01-Jan-2000 -- 00:00:00\n";
-  os << " " << rule << "\n";
+  os << " " << kRule << "\n";
   os << " I/O Files:  " << db.body_name << ".frc   " << db.body_name << ".out\n\n";
+}
 
-  const auto limit_block = [&](const char* which, const Eigen::MatrixXd& a) {
-    os << " " << stars << "\n\n";
-    os << " Wave period = " << which << "\n";
-    os << " " << rule << "\n\n\n";
-    os << "    ADDED-MASS COEFFICIENTS\n";
-    os << "     I     J         A(I,J)\n\n";
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        os << format("%6d%6d  % 14.6E\n", i + 1, j + 1, a(i, j) / wamit_added_mass_scale(rho));
-    os << "\n\n";
-  };
-  if (db.added_mass_zero_frequency) limit_block("infinite", *db.added_mass_zero_frequency);
-  if (db.added_mass_infinite_frequency) limit_block("zero", *db.added_mass_infinite_frequency);
+// A(0) or A(inf) (WAMIT labels them by period: "infinite" and "zero").
+void write_out_limit(std::ostream& os, const HydroDatabase& db, const char* which,
+                     const Eigen::MatrixXd& a) {
+  const int n = db.modes();
+  os << " " << kStars << "\n\n";
+  os << " Wave period = " << which << "\n";
+  os << " " << kRule << "\n\n\n";
+  os << "    ADDED-MASS COEFFICIENTS\n";
+  os << "     I     J         A(I,J)\n\n";
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      os << format("%6d%6d  % 14.6E\n", i + 1, j + 1,
+                   a(i, j) / wamit_added_mass_scale(db.water_density));
+  os << "\n\n";
+}
 
-  const auto force_block = [&](int which, const char* title, std::size_t k) {
-    const auto& table = force_table(db, which);
-    if (table.empty() || db.headings_deg.empty()) return;
-    const double div = force_divisor(db, which);
-    os << "    " << title << "\n\n";
-    for (std::size_t h = 0; h < db.headings_deg.size(); ++h) {
-      os << format("  Wave Heading (deg) :  %12.6f\n\n", db.headings_deg[h]);
-      os << "     I     Mod[Xh(I)]     Pha[Xh(I)]\n\n";
-      for (int i = 0; i < n; ++i) {
-        const WamitComplex x = wamit_complex(table[k](i, static_cast<Eigen::Index>(h)) / div);
-        os << format("%6d   %14.6E   %10.4f\n", i + 1, x.mod, x.phase_deg);
-      }
-      os << "\n\n";
+// One force table (2 Haskind, 3 diffraction, 4 RAO) at period k, every heading.
+void write_out_forces(std::ostream& os, const HydroDatabase& db, int which, const char* title,
+                      std::size_t k) {
+  const auto& table = force_table(db, which);
+  if (table.empty() || db.headings_deg.empty()) return;
+  const double div = force_divisor(db, which);
+  os << "    " << title << "\n\n";
+  for (std::size_t h = 0; h < db.headings_deg.size(); ++h) {
+    os << format("  Wave Heading (deg) :  %12.6f\n\n", db.headings_deg[h]);
+    os << "     I     Mod[Xh(I)]     Pha[Xh(I)]\n\n";
+    for (int i = 0; i < db.modes(); ++i) {
+      const WamitComplex x = wamit_complex(table[k](i, static_cast<Eigen::Index>(h)) / div);
+      os << format("%6d   %14.6E   %10.4f\n", i + 1, x.mod, x.phase_deg);
     }
-  };
-  for (std::size_t k : order) {
-    const double t = db.periods[k], w = 2.0 * kPi / t;
-    os << " " << stars << "\n\n";
-    os << format(" Wave period (sec) = %14.6E\n", t);
-    os << " " << rule << "\n\n\n";
-    os << "    ADDED-MASS AND DAMPING COEFFICIENTS\n";
-    os << "     I     J         A(I,J)         B(I,J)\n\n";
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        os << format("%6d%6d  % 14.6E  % 14.6E\n", i + 1, j + 1,
-                     db.added_mass[k](i, j) / wamit_added_mass_scale(rho),
-                     db.damping[k](i, j) / wamit_damping_scale(rho, w));
-    os << "\n\n\n\n";
-    force_block(2, "HASKIND EXCITING FORCES AND MOMENTS", k);
-    force_block(3, "DIFFRACTION EXCITING FORCES AND MOMENTS", k);
-    force_block(4, "RESPONSE AMPLITUDE OPERATORS", k);
+    os << "\n\n";
   }
-  os << " " << stars << "\n";
+}
+
+// Period k: added mass and damping, then the exciting forces and the RAOs.
+void write_out_period(std::ostream& os, const HydroDatabase& db, std::size_t k) {
+  const int n = db.modes();
+  const double rho = db.water_density;
+  const double t = db.periods[k], w = 2.0 * kPi / t;
+  os << " " << kStars << "\n\n";
+  os << format(" Wave period (sec) = %14.6E\n", t);
+  os << " " << kRule << "\n\n\n";
+  os << "    ADDED-MASS AND DAMPING COEFFICIENTS\n";
+  os << "     I     J         A(I,J)         B(I,J)\n\n";
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      os << format("%6d%6d  % 14.6E  % 14.6E\n", i + 1, j + 1,
+                   db.added_mass[k](i, j) / wamit_added_mass_scale(rho),
+                   db.damping[k](i, j) / wamit_damping_scale(rho, w));
+  os << "\n\n\n\n";
+  write_out_forces(os, db, 2, "HASKIND EXCITING FORCES AND MOMENTS", k);
+  write_out_forces(os, db, 3, "DIFFRACTION EXCITING FORCES AND MOMENTS", k);
+  write_out_forces(os, db, 4, "RESPONSE AMPLITUDE OPERATORS", k);
+}
+
+}  // namespace
+
+std::string wamit_out_text(const HydroDatabase& db) {
+  std::ostringstream os;
+  const std::vector<std::size_t> order = descending(db.periods);
+  write_out_run_header(os, db, order);
+  write_out_body(os, db);
+  if (db.added_mass_zero_frequency)
+    write_out_limit(os, db, "infinite", *db.added_mass_zero_frequency);
+  if (db.added_mass_infinite_frequency)
+    write_out_limit(os, db, "zero", *db.added_mass_infinite_frequency);
+  for (std::size_t k : order) write_out_period(os, db, k);
+  os << " " << kStars << "\n";
   return os.str();
 }
 
