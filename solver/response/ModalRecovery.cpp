@@ -94,9 +94,10 @@ Eigen::Matrix3d recovery_axes(const Eigen::Vector3d& normal) {
   return axes_with_normal(x.norm() < 0.1 ? Eigen::Vector3d(Eigen::Vector3d::UnitY()) : x, n);
 }
 
-ModalRecovery modal_recovery(const ShellModel& model, const Eigen::MatrixXd& shapes,
-                             const std::vector<RecoveryPointSpec>& points, double tolerance) {
-  const SurfaceMesh& mesh = model.mesh;
+namespace {
+
+void check_recovery_input(const ShellModel& model, const Eigen::MatrixXd& shapes,
+                          double tolerance) {
   if (shapes.rows() != model.dof_count())
     throw InputError("modal recovery",
                      "the mode shapes have " + std::to_string(shapes.rows()) + " rows, the model " +
@@ -107,83 +108,85 @@ ModalRecovery modal_recovery(const ShellModel& model, const Eigen::MatrixXd& sha
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
     throw InputError("modal recovery",
                      "the point tolerance " + number(tolerance) + " m is not a distance >= 0");
-  if (mesh.node_count() == 0) throw InputError("modal recovery", "the structural mesh is empty");
+  if (model.mesh.node_count() == 0)
+    throw InputError("modal recovery", "the structural mesh is empty");
+}
 
-  ModalRecovery out;
-  const auto np = static_cast<Eigen::Index>(points.size());
-  const Eigen::Index nm = shapes.cols();
-  out.points.reserve(points.size());
-  // Locate the points and their sets.
-  std::vector<std::vector<char>> use_group(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const RecoveryPointSpec& p = points[i];
-    const std::string where = point_where(p, i);
-    if (!p.position.allFinite()) throw InputError(where, "the position is not finite");
-    RecoveryPoint r;
-    r.name = p.name;
-    r.node = mesh.nearest_node(p.position);
-    const Eigen::Vector3d x = mesh.nodes.row(r.node).transpose();
-    r.distance = (x - p.position).norm();
-    if (r.distance > tolerance)
-      throw InputError(where,
-                       "position (" + number(p.position.x()) + ", " + number(p.position.y()) +
-                           ", " + number(p.position.z()) + ") m is " + number(r.distance) +
-                           " m from the nearest structural node " + std::to_string(r.node + 1) +
-                           " at (" + number(x.x()) + ", " + number(x.y()) + ", " + number(x.z()) +
-                           "), more than the tolerance " + number(tolerance) + " m",
-                       "move the point onto the structure (e.g. to that node) or raise the "
-                       "point tolerance");
-    std::vector<char>& use = use_group[i];
-    use.assign(mesh.group_names.size(), p.sets.empty() ? 1 : 0);
-    for (const std::string& s : p.sets) {
-      const int g = mesh.group_index(s);
-      if (g < 0)
-        throw InputError(where, "set '" + s + "' is not an element set of the structure",
-                         "use one of: " + join(mesh.group_names));
-      use[static_cast<std::size_t>(g)] = 1;
-    }
-    out.points.push_back(std::move(r));
+// Point i at its nearest structural node (within tolerance); `use` gets a flag per element set:
+// the point's sets, or all of them when it names none.
+RecoveryPoint locate_point(const SurfaceMesh& mesh, const RecoveryPointSpec& p, std::size_t i,
+                           double tolerance, std::vector<char>& use) {
+  const std::string where = point_where(p, i);
+  if (!p.position.allFinite()) throw InputError(where, "the position is not finite");
+  RecoveryPoint r;
+  r.name = p.name;
+  r.node = mesh.nearest_node(p.position);
+  const Eigen::Vector3d x = mesh.nodes.row(r.node).transpose();
+  r.distance = (x - p.position).norm();
+  if (r.distance > tolerance)
+    throw InputError(where,
+                     "position (" + number(p.position.x()) + ", " + number(p.position.y()) + ", " +
+                         number(p.position.z()) + ") m is " + number(r.distance) +
+                         " m from the nearest structural node " + std::to_string(r.node + 1) +
+                         " at (" + number(x.x()) + ", " + number(x.y()) + ", " + number(x.z()) +
+                         "), more than the tolerance " + number(tolerance) + " m",
+                     "move the point onto the structure (e.g. to that node) or raise the "
+                     "point tolerance");
+  use.assign(mesh.group_names.size(), p.sets.empty() ? 1 : 0);
+  for (const std::string& s : p.sets) {
+    const int g = mesh.group_index(s);
+    if (g < 0)
+      throw InputError(where, "set '" + s + "' is not an element set of the structure",
+                       "use one of: " + join(mesh.group_names));
+    use[static_cast<std::size_t>(g)] = 1;
   }
-  // Elements at each point's node, of its sets.
+  return r;
+}
+
+// The elements of each point's sets that contain its node; throws InputError for a point with
+// none.
+void attach_elements(const SurfaceMesh& mesh, const std::vector<RecoveryPointSpec>& points,
+                     const std::vector<std::vector<char>>& use_group,
+                     std::vector<RecoveryPoint>& located) {
   for (int e = 0; e < mesh.element_count(); ++e) {
     const MeshElement& el = mesh.elements[static_cast<std::size_t>(e)];
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (!use_group[i][static_cast<std::size_t>(el.group)]) continue;
-      const int node = out.points[i].node;
+      const int node = located[i].node;
       if (std::find(el.nodes.begin(), el.nodes.begin() + el.node_count(), node) !=
           el.nodes.begin() + el.node_count())
-        out.points[i].elements.push_back(e);
+        located[i].elements.push_back(e);
     }
   }
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (out.points[i].elements.empty())
+    if (located[i].elements.empty())
       throw InputError(point_where(points[i], i),
                        "no element " +
                            (points[i].sets.empty() ? std::string("")
                                                    : "of the sets " + join(points[i].sets) + " ") +
-                           "contains its node " + std::to_string(out.points[i].node + 1),
+                           "contains its node " + std::to_string(located[i].node + 1),
                        "name the sets of the plates that meet at the point, or move the point");
+}
 
-  // Displacements: the node's translations.
-  out.displacement.resize(3 * np, nm);
-  for (Eigen::Index i = 0; i < np; ++i)
-    out.displacement.middleRows(3 * i, 3) =
-        shapes.middleRows(6 * Eigen::Index{out.points[static_cast<std::size_t>(i)].node}, 3);
-
-  // Stresses: per mode, the element stresses, then the area-weighted mean in recovery axes.
-  out.stress = Eigen::MatrixXd::Zero(kStressComponents * np, nm);
-  std::vector<std::vector<std::pair<double, Eigen::Matrix3d>>> weights(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
+// Stresses: per mode, the element stresses, then the area-weighted mean in recovery axes;
+// kStressComponents rows per point, one column per mode.
+Eigen::MatrixXd point_stresses(const ShellModel& model, const Eigen::MatrixXd& shapes,
+                               const std::vector<RecoveryPoint>& located) {
+  const SurfaceMesh& mesh = model.mesh;
+  const auto np = static_cast<Eigen::Index>(located.size());
+  Eigen::MatrixXd stress = Eigen::MatrixXd::Zero(kStressComponents * np, shapes.cols());
+  std::vector<std::vector<std::pair<double, Eigen::Matrix3d>>> weights(located.size());
+  for (std::size_t i = 0; i < located.size(); ++i) {
     double area = 0.0;
-    for (int e : out.points[i].elements) area += mesh.element_area(e);
-    for (int e : out.points[i].elements)
+    for (int e : located[i].elements) area += mesh.element_area(e);
+    for (int e : located[i].elements)
       weights[i].emplace_back(mesh.element_area(e) / area, recovery_axes(mesh.element_normal(e)));
   }
-  for (Eigen::Index j = 0; j < nm; ++j) {
-    for (std::size_t i = 0; i < points.size(); ++i) {
+  for (Eigen::Index j = 0; j < shapes.cols(); ++j) {
+    for (std::size_t i = 0; i < located.size(); ++i) {
       Eigen::Matrix<double, kStressComponents, 1> s =
           Eigen::Matrix<double, kStressComponents, 1>::Zero();
-      const std::vector<int>& els = out.points[i].elements;
+      const std::vector<int>& els = located[i].elements;
       for (std::size_t q = 0; q < els.size(); ++q) {
         const FibreStress st = element_fibre_stress(model, els[q], shapes.col(j));
         const auto& [w, r] = weights[i][q];
@@ -193,10 +196,31 @@ ModalRecovery modal_recovery(const ShellModel& model, const Eigen::MatrixXd& sha
         // bending).
         s.segment<3>(6) += w * in_axes(r, 0.5 * (st.top + st.bottom));
       }
-      out.stress.block(kStressComponents * static_cast<Eigen::Index>(i), j, kStressComponents, 1) =
-          s;
+      stress.block(kStressComponents * static_cast<Eigen::Index>(i), j, kStressComponents, 1) = s;
     }
   }
+  return stress;
+}
+
+}  // namespace
+
+ModalRecovery modal_recovery(const ShellModel& model, const Eigen::MatrixXd& shapes,
+                             const std::vector<RecoveryPointSpec>& points, double tolerance) {
+  check_recovery_input(model, shapes, tolerance);
+  ModalRecovery out;
+  out.points.reserve(points.size());
+  std::vector<std::vector<char>> use_group(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    out.points.push_back(locate_point(model.mesh, points[i], i, tolerance, use_group[i]));
+  attach_elements(model.mesh, points, use_group, out.points);
+
+  // Displacements: the node's translations.
+  const auto np = static_cast<Eigen::Index>(points.size());
+  out.displacement.resize(3 * np, shapes.cols());
+  for (Eigen::Index i = 0; i < np; ++i)
+    out.displacement.middleRows(3 * i, 3) =
+        shapes.middleRows(6 * Eigen::Index{out.points[static_cast<std::size_t>(i)].node}, 3);
+  out.stress = point_stresses(model, shapes, out.points);
   return out;
 }
 

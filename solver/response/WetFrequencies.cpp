@@ -126,13 +126,12 @@ Eigen::MatrixXd interpolate_added_mass(const Eigen::VectorXd& omega,
   return (1.0 - t) * a[static_cast<std::size_t>(lo)] + t * a[static_cast<std::size_t>(hi)];
 }
 
-std::vector<WetFrequency> wet_natural_frequencies(const WetFrequencyInput& in,
-                                                  const WetFrequencyOptions& o) {
-  in.validate();
-  o.validate();
-  const Eigen::Index n = in.mass.rows();
-  const double kmax = in.stiffness.cwiseAbs().maxCoeff();
-  const double asym = (in.stiffness - in.stiffness.transpose()).cwiseAbs().maxCoeff();
+namespace {
+
+// Throws InputError when k + C is not symmetric to within symmetry_tolerance of its largest entry.
+void check_symmetric(const Eigen::MatrixXd& stiffness, const WetFrequencyOptions& o) {
+  const double kmax = stiffness.cwiseAbs().maxCoeff();
+  const double asym = (stiffness - stiffness.transpose()).cwiseAbs().maxCoeff();
   if (asym > o.symmetry_tolerance * kmax)
     throw InputError(kWhere,
                      "the stiffness k + C is not symmetric: max |K_ij - K_ji| = " + number(asym) +
@@ -141,90 +140,123 @@ std::vector<WetFrequency> wet_natural_frequencies(const WetFrequencyInput& in,
                          number(o.symmetry_tolerance),
                      "pass the symmetric part (K + K^T) / 2 or raise symmetry_tolerance: the "
                      "undamped wet modes are defined for a symmetric stiffness");
-  const Eigen::MatrixXd k = symmetric_part(in.stiffness);
-  const Eigen::MatrixXd m = symmetric_part(in.mass);
+}
 
-  std::vector<int> modes = in.modes;
-  if (modes.empty()) {
-    double top = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j)
-      if (m(j, j) > 0.0) top = std::max(top, k(j, j) / m(j, j));
-    for (Eigen::Index j = 0; j < n; ++j)
-      if (m(j, j) > 0.0 && k(j, j) > 0.0 && k(j, j) / m(j, j) > o.min_relative_stiffness * top)
-        modes.push_back(static_cast<int>(j));
-  }
-
-  auto added = [&](double w) {
+// The symmetric parts of the pencil (k + C, m + A(w)).
+struct WetPencil {
+  Eigen::MatrixXd k, m;
+  const WetFrequencyInput& in;
+  Eigen::MatrixXd added(double w) const {
     return symmetric_part(interpolate_added_mass(in.omega, in.added_mass, w));
-  };
+  }
+};
+
+// The modes asked for, else every mode with mass and positive stiffness whose K_jj / m_jj is above
+// min_relative_stiffness of the largest.
+std::vector<int> tracked_modes(const WetPencil& p, const WetFrequencyOptions& o) {
+  std::vector<int> modes = p.in.modes;
+  if (!modes.empty()) return modes;
+  const Eigen::MatrixXd& k = p.k;
+  const Eigen::MatrixXd& m = p.m;
+  double top = 0.0;
+  for (Eigen::Index j = 0; j < m.rows(); ++j)
+    if (m(j, j) > 0.0) top = std::max(top, k(j, j) / m(j, j));
+  for (Eigen::Index j = 0; j < m.rows(); ++j)
+    if (m(j, j) > 0.0 && k(j, j) > 0.0 && k(j, j) / m(j, j) > o.min_relative_stiffness * top)
+      modes.push_back(static_cast<int>(j));
+  return modes;
+}
+
+// Start: the dry frequency of a flexible mode; for a rigid mode (dry omega 0, e.g. heave, roll,
+// pitch) the uncoupled wet estimate w = sqrt(K_jj / (m_jj + A_jj(w))), a few scalar steps. 0 when
+// the mode has no positive stiffness or mass.
+double starting_frequency(const WetPencil& p, int j, double dry_omega) {
+  double w = dry_omega;
+  if (w > 0.0) return w;
+  w = 0.0;
+  if (p.k(j, j) > 0.0 && p.m(j, j) > 0.0) {
+    w = std::sqrt(p.k(j, j) / p.m(j, j));
+    for (int s = 0; s < 20; ++s) {
+      const double b = p.m(j, j) + p.added(w)(j, j);
+      if (!(b > 0.0)) break;
+      w = std::sqrt(p.k(j, j) / b);
+    }
+  }
+  return w;
+}
+
+// The fixed point w = sqrt(lambda(w)), lambda the eigenvalue of (k + C, m + A(w)) whose mode
+// resembles mode j (paired by MAC), from w; fills r (frequency, shape, MAC, iterations, message).
+void track_mode(const WetPencil& p, int j, double w, const WetFrequencyOptions& o,
+                WetFrequency& r) {
+  const Eigen::Index n = p.m.rows();
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    const Eigen::MatrixXd b = p.m + p.added(w);
+    Eigen::LLT<Eigen::MatrixXd> llt(b);
+    if (llt.info() != Eigen::Success) {
+      r.message = "m + A(w) is not positive definite at w = " + number(w) + " rad/s";
+      return;
+    }
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
+        p.k, b, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
+    if (es.info() != Eigen::Success) {
+      r.message = "the generalized eigensolver failed at w = " + number(w) + " rad/s";
+      return;
+    }
+    r.iterations = it;
+    // Eigenvectors are B-normalized (v^T B v = 1): MAC(e_i, v_k) = (e_i^T B v_k)^2 / B_ii.
+    const Eigen::MatrixXd proj = b * es.eigenvectors();  // (i, k): e_i^T B v_k
+    Eigen::MatrixXd mac = proj.cwiseAbs2();
+    for (Eigen::Index i = 0; i < n; ++i) mac.row(i) /= b(i, i);
+    const Eigen::Index best = assign_by_mac(mac, j);
+    r.mac = mac(j, best);
+    r.shape = es.eigenvectors().col(best);
+    if (r.shape(j) < 0.0) r.shape = -r.shape;
+    const double lambda = es.eigenvalues()(best);
+    if (!(lambda > 0.0)) {
+      r.message = "the wet mode that resembles mode " + std::to_string(j + 1) + " has eigenvalue " +
+                  number(lambda) + " <= 0 at w = " + number(w) + " rad/s";
+      return;
+    }
+    const double w_new = std::sqrt(lambda);
+    const double change = std::abs(w_new - w) / w_new;
+    w = w_new;
+    r.wet_omega = w;
+    if (change < o.tolerance) {
+      r.converged = true;
+      return;
+    }
+    if (it == o.max_iterations)
+      r.message = "no convergence in " + std::to_string(it) +
+                  " iterations (last |dw|/w = " + number(change) +
+                  "): A(w) varies too fast for the fixed point (|w A'| > 2 (m + A))";
+  }
+}
+
+}  // namespace
+
+std::vector<WetFrequency> wet_natural_frequencies(const WetFrequencyInput& in,
+                                                  const WetFrequencyOptions& o) {
+  in.validate();
+  o.validate();
+  check_symmetric(in.stiffness, o);
+  const WetPencil p{symmetric_part(in.stiffness), symmetric_part(in.mass), in};
+  const std::vector<int> modes = tracked_modes(p, o);
   std::vector<WetFrequency> out;
   out.reserve(modes.size());
   for (int j : modes) {
     WetFrequency r;
     r.mode = j;
     r.dry_omega = in.dry_omega(j);
-    // Start: the dry frequency of a flexible mode; for a rigid mode (dry omega 0, e.g. heave, roll,
-    // pitch) the uncoupled wet estimate w = sqrt(K_jj / (m_jj + A_jj(w))), a few scalar steps.
-    double w = r.dry_omega;
-    if (!(w > 0.0)) {
-      w = 0.0;
-      if (k(j, j) > 0.0 && m(j, j) > 0.0) {
-        w = std::sqrt(k(j, j) / m(j, j));
-        for (int s = 0; s < 20; ++s) {
-          const double b = m(j, j) + added(w)(j, j);
-          if (!(b > 0.0)) break;
-          w = std::sqrt(k(j, j) / b);
-        }
-      }
-    }
+    const double w = starting_frequency(p, j, r.dry_omega);
     if (!(w > 0.0) || !std::isfinite(w)) {
       r.message = "mode " + std::to_string(j + 1) +
-                  " has no positive stiffness K_jj = " + number(k(j, j)) +
+                  " has no positive stiffness K_jj = " + number(p.k(j, j)) +
                   ": no wet frequency to track";
       out.push_back(std::move(r));
       continue;
     }
-    for (int it = 1; it <= o.max_iterations; ++it) {
-      const Eigen::MatrixXd b = m + added(w);
-      Eigen::LLT<Eigen::MatrixXd> llt(b);
-      if (llt.info() != Eigen::Success) {
-        r.message = "m + A(w) is not positive definite at w = " + number(w) + " rad/s";
-        break;
-      }
-      const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(
-          k, b, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
-      if (es.info() != Eigen::Success) {
-        r.message = "the generalized eigensolver failed at w = " + number(w) + " rad/s";
-        break;
-      }
-      r.iterations = it;
-      // Eigenvectors are B-normalized (v^T B v = 1): MAC(e_i, v_k) = (e_i^T B v_k)^2 / B_ii.
-      const Eigen::MatrixXd proj = b * es.eigenvectors();  // (i, k): e_i^T B v_k
-      Eigen::MatrixXd mac = proj.cwiseAbs2();
-      for (Eigen::Index i = 0; i < n; ++i) mac.row(i) /= b(i, i);
-      const Eigen::Index best = assign_by_mac(mac, j);
-      r.mac = mac(j, best);
-      r.shape = es.eigenvectors().col(best);
-      if (r.shape(j) < 0.0) r.shape = -r.shape;
-      const double lambda = es.eigenvalues()(best);
-      if (!(lambda > 0.0)) {
-        r.message = "the wet mode that resembles mode " + std::to_string(j + 1) +
-                    " has eigenvalue " + number(lambda) + " <= 0 at w = " + number(w) + " rad/s";
-        break;
-      }
-      const double w_new = std::sqrt(lambda);
-      const double change = std::abs(w_new - w) / w_new;
-      w = w_new;
-      r.wet_omega = w;
-      if (change < o.tolerance) {
-        r.converged = true;
-        break;
-      }
-      if (it == o.max_iterations)
-        r.message = "no convergence in " + std::to_string(it) +
-                    " iterations (last |dw|/w = " + number(change) +
-                    "): A(w) varies too fast for the fixed point (|w A'| > 2 (m + A))";
-    }
+    track_mode(p, j, w, o, r);
     r.outside_table = r.wet_omega > 0.0 &&
                       (r.wet_omega < in.omega(0) || r.wet_omega > in.omega(in.omega.size() - 1));
     out.push_back(std::move(r));
