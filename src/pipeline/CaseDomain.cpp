@@ -180,97 +180,96 @@ void check_patches(const CaseSpec& c, const std::vector<NeededPatch>& needed) {
                          fix);
 }
 
-// A structure read from a mesh file: the domain from [[patches]] alone, with the extents the
-// entries carry. One kind of body per case: plane entries (the unfolded box: length, beam, draft;
-// centred on the z axis), cylinder + polar entries (the cylinder along x: length, radius, draft
-// with the axis at z = radius - draft), one sphere entry (centre and radius: the wetted cap below
-// z = 0), or wigley entries (length, beam, draft).
-ParametricDomain domain_from_patches(const CaseSpec& c) {
-  const std::string what = "the structure's mesh file " + c.structure.file.string();
-  if (c.patches.empty())
-    throw InputError(c.file.string(),
-                     "has no [[patches]], and " + what +
-                         " comes with no parametric description of its wetted surface",
-                     "add [[patches]] describing the wetted surface (docs/CASE_FORMAT.md)");
+// The extents the [[patches]] of a structure read from a mesh file give: one kind of body,
+// "plane" (the box), "wigley", "cylinder" (cylinder + polar entries) or "sphere".
+struct PatchExtents {
+  std::string kind;
+  double length = 0, beam = 0, draft = 0, radius = 0;  // m; 0 = not given
+  Eigen::Vector3d origin, axis;  // of the (last) cylinder entry, else of entry 1
+};
+
+// have = v for a given v (!= 0); throws InputError when an earlier entry gave another value.
+void agree(double& have, double v, const std::string& key, const std::string& where) {
+  if (v == 0) return;
+  if (have != 0 && std::abs(have - v) > 1e-9 * std::max(have, v))
+    throw InputError(
+        where,
+        "gives " + key + " = " + fmt("%.10g", v) + " m, another entry " + fmt("%.10g", have) + " m",
+        "one body: give the same " + key + " in every entry (or only in one)");
+  have = v;
+}
+
+// The kind of body and its extents: every entry of the kind that gives one must agree.
+PatchExtents patch_extents(const CaseSpec& c) {
   const PatchSpec& first = c.patches.front();
-  const std::string kind = first.type == "polar" ? std::string("cylinder") : first.type;
-  const std::string fix_kinds =
-      "describe the body by plane entries (a box), cylinder + polar entries, one sphere entry or "
-      "wigley entries";
-  // The extents: every entry of the kind that gives one must agree.
-  double length = 0, beam = 0, draft = 0, radius = 0;
-  Eigen::Vector3d origin = first.origin, axis = first.axis;
-  const auto agree = [&](double& have, double v, const std::string& key, const std::string& where) {
-    if (v == 0) return;
-    if (have != 0 && std::abs(have - v) > 1e-9 * std::max(have, v))
-      throw InputError(where,
-                       "gives " + key + " = " + fmt("%.10g", v) + " m, another entry " +
-                           fmt("%.10g", have) + " m",
-                       "one body: give the same " + key + " in every entry (or only in one)");
-    have = v;
-  };
+  PatchExtents e;
+  e.kind = first.type == "polar" ? std::string("cylinder") : first.type;
+  e.origin = first.origin;
+  e.axis = first.axis;
   for (std::size_t i = 0; i < c.patches.size(); ++i) {
     const PatchSpec& p = c.patches[i];
     const std::string where = c.file.string() + ", [[patches]] entry " + std::to_string(i + 1);
     const std::string k = p.type == "polar" ? std::string("cylinder") : p.type;
-    if (k != kind)
+    if (k != e.kind)
       throw InputError(where,
                        "is a '" + p.type + "' patch, entry 1 a '" + first.type +
                            "' patch: a structure from a file is one kind of body",
-                       fix_kinds);
-    agree(length, p.length, "length", where);
-    agree(beam, p.beam, "beam", where);
-    agree(draft, p.draft, "draft", where);
+                       "describe the body by plane entries (a box), cylinder + polar entries, "
+                       "one sphere entry or wigley entries");
+    agree(e.length, p.length, "length", where);
+    agree(e.beam, p.beam, "beam", where);
+    agree(e.draft, p.draft, "draft", where);
     if (p.type == "cylinder" || p.type == "polar" || p.type == "sphere") {
-      agree(radius, p.radius, "radius", where);
+      agree(e.radius, p.radius, "radius", where);
       if (p.type == "cylinder") {
-        origin = p.origin;
-        axis = p.axis;
+        e.origin = p.origin;
+        e.axis = p.axis;
       }
     }
   }
-  const std::string where = c.file.string() + ", [[patches]]";
-  const auto need = [&](double v, const std::string& key, const std::string& body) {
+  return e;
+}
+
+// The checks of the extents of a body of patches: `where` names the [[patches]], `what` the
+// mesh file.
+struct ExtentCheck {
+  std::string where, what;
+  void need(double v, const std::string& key, const std::string& body) const {
     if (!(v > 0))
       throw InputError(where, "a " + body + " of " + what + " needs its " + key,
                        "give " + key + " (m) in a [[patches]] entry (docs/CASE_FORMAT.md)");
-  };
-  const auto centred = [&](const Eigen::Vector3d& o, const std::string& body) {
+  }
+  // A box and a Wigley hull are centred on the z axis with the waterline at z = 0.
+  void centred(const Eigen::Vector3d& o, double length, const std::string& body) const {
     if (o.norm() > 1e-9 * std::max(1.0, length))
       throw InputError(where, "the " + body + " must be centred on the origin; origin is " + vec(o),
                        "move the mesh so that the body is centred on the z axis with the "
                        "waterline at z = 0, and leave origin out");
-  };
-  if (kind == "plane") {
-    need(length, "length", "box");
-    need(beam, "beam", "box");
-    need(draft, "draft", "box");
-    centred(first.origin, "box");
-    return box_domain(length, beam, draft);
   }
-  if (kind == "wigley") {
-    need(length, "length", "Wigley hull");
-    need(beam, "beam", "Wigley hull");
-    need(draft, "draft", "Wigley hull");
-    centred(first.origin, "Wigley hull");
-    return wigley_domain(length, beam, draft);
-  }
-  if (kind == "cylinder") {
-    need(length, "length", "cylinder");
-    if (draft == 0) draft = radius;
-    if (std::abs(std::abs(axis.x()) - 1) > 1e-9)
-      throw InputError(where, "a cylinder patch's axis " + vec(axis) + " is not along x",
-                       "give axis = [1, 0, 0] (turn the mesh with [structure] up, or mesh the "
-                       "body along x)");
-    const Eigen::Vector3d axis_point(0, 0, radius - draft);
-    if (std::hypot(origin.y(), origin.z() - axis_point.z()) > 1e-6 * radius)
-      throw InputError(
-          where,
-          "a cylinder patch's origin " + vec(origin) +
-              " is not on the axis y = 0, z = radius - draft = " + fmt("%.10g", axis_point.z()),
-          "give origin = " + vec(axis_point));
-    return cylinder_segment_domain(length, radius, draft);
-  }
+};
+
+// The cylinder along x: length, radius, draft (default: the radius) with the axis at
+// z = radius - draft.
+ParametricDomain cylinder_from_patches(PatchExtents e, const ExtentCheck& check) {
+  check.need(e.length, "length", "cylinder");
+  if (e.draft == 0) e.draft = e.radius;
+  if (std::abs(std::abs(e.axis.x()) - 1) > 1e-9)
+    throw InputError(check.where, "a cylinder patch's axis " + vec(e.axis) + " is not along x",
+                     "give axis = [1, 0, 0] (turn the mesh with [structure] up, or mesh the "
+                     "body along x)");
+  const Eigen::Vector3d axis_point(0, 0, e.radius - e.draft);
+  if (std::hypot(e.origin.y(), e.origin.z() - axis_point.z()) > 1e-6 * e.radius)
+    throw InputError(
+        check.where,
+        "a cylinder patch's origin " + vec(e.origin) +
+            " is not on the axis y = 0, z = radius - draft = " + fmt("%.10g", axis_point.z()),
+        "give origin = " + vec(axis_point));
+  return cylinder_segment_domain(e.length, e.radius, e.draft);
+}
+
+// One sphere entry (centre and radius): the wetted cap below z = 0, from the pole to the
+// waterline.
+ParametricDomain sphere_from_patches(const CaseSpec& c, const std::string& where) {
   if (c.patches.size() != 1)
     throw InputError(where,
                      "has " + std::to_string(c.patches.size()) +
@@ -293,6 +292,39 @@ ParametricDomain domain_from_patches(const CaseSpec& c) {
       p.groups.empty() ? std::string("sphere") : p.groups.front(), p.origin, p.radius,
       Eigen::Vector2d(0, 0), Eigen::Vector2d(2 * pi * p.radius, wet * p.radius)));
   return ParametricDomain(std::move(patches));
+}
+
+// A structure read from a mesh file: the domain from [[patches]] alone, with the extents the
+// entries carry. One kind of body per case: plane entries (the unfolded box: length, beam, draft;
+// centred on the z axis), cylinder + polar entries (the cylinder along x: length, radius, draft
+// with the axis at z = radius - draft), one sphere entry (centre and radius: the wetted cap below
+// z = 0), or wigley entries (length, beam, draft).
+ParametricDomain domain_from_patches(const CaseSpec& c) {
+  const std::string what = "the structure's mesh file " + c.structure.file.string();
+  if (c.patches.empty())
+    throw InputError(c.file.string(),
+                     "has no [[patches]], and " + what +
+                         " comes with no parametric description of its wetted surface",
+                     "add [[patches]] describing the wetted surface (docs/CASE_FORMAT.md)");
+  const PatchExtents e = patch_extents(c);
+  const ExtentCheck check{c.file.string() + ", [[patches]]", what};
+  const Eigen::Vector3d& origin = c.patches.front().origin;
+  if (e.kind == "plane") {
+    check.need(e.length, "length", "box");
+    check.need(e.beam, "beam", "box");
+    check.need(e.draft, "draft", "box");
+    check.centred(origin, e.length, "box");
+    return box_domain(e.length, e.beam, e.draft);
+  }
+  if (e.kind == "wigley") {
+    check.need(e.length, "length", "Wigley hull");
+    check.need(e.beam, "beam", "Wigley hull");
+    check.need(e.draft, "draft", "Wigley hull");
+    check.centred(origin, e.length, "Wigley hull");
+    return wigley_domain(e.length, e.beam, e.draft);
+  }
+  if (e.kind == "cylinder") return cylinder_from_patches(e, check);
+  return sphere_from_patches(c, check.where);
 }
 
 }  // namespace
