@@ -1,4 +1,3 @@
-find_package(benchmark QUIET)
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(bench_srcs)
   foreach(src ${bench_srcs})
