@@ -386,7 +386,7 @@ std::vector<SectionDecl> build_sections() {
   Entry massless{{"material", "\"bulkhead\""}, {"massless", "true"}};
   std::vector<Entry> sets{{}};
   for (const char* n : {"side", "end", "long_bulkhead", "trans_bulkhead"}) {
-    Entry e{{"name", "\"" + std::string(n) + "\""}, {"thickness", "0.03048"}};
+    Entry e{{"name", toml_string(n)}, {"thickness", "0.03048"}};
     e.insert(e.end(), massless.begin(), massless.end());
     sets.push_back(e);
   }
@@ -510,7 +510,9 @@ std::string default_literal(const KeyDecl& k) {
     std::string operator()(bool v) const { return v ? "true" : "false"; }
     std::string operator()(const std::string& v) const { return toml_string(v); }
     std::string operator()(const std::array<double, 3>& v) const {
-      return "[" + toml_number(v[0]) + ", " + toml_number(v[1]) + ", " + toml_number(v[2]) + "]";
+      std::string s(1, '[');
+      for (int i = 0; i < 3; ++i) (s += i ? ", " : "") += toml_number(v[i]);
+      return s += ']';
     }
   };
   return std::visit(Visit{k}, k.default_value);

@@ -47,7 +47,7 @@ CaseTableReader::CaseTableReader(const toml::table& t, std::string schema_sectio
 std::string CaseTableReader::where(const toml::node* n) const {
   const toml::source_region& r = n ? n->source() : t_.source();
   std::string s = file_.string();
-  if (r.begin.line > 0) s += ":" + std::to_string(r.begin.line);
+  if (r.begin.line > 0) (s += ':') += std::to_string(r.begin.line);
   return s;
 }
 
@@ -181,7 +181,10 @@ std::string CaseTableReader::string(const std::string& key,
   }
   std::optional<std::string> v = n->value_exact<std::string>();
   if (!v) throw InputError(where(n), key_name(key) + " must be a string");
-  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), *v) == allowed.end())
+  const bool is_default = std::holds_alternative<std::string>(d.default_value) &&
+                          std::get<std::string>(d.default_value) == *v;
+  if (!allowed.empty() && !is_default &&
+      std::find(allowed.begin(), allowed.end(), *v) == allowed.end())
     throw InputError(where(n), key_name(key) + " = \"" + *v + "\" is not allowed",
                      "give one of: " + join(allowed));
   record(key, toml_string(*v), false);

@@ -40,14 +40,31 @@ std::string default_text(const KeyDecl& k) {
 // One template line: "key = value" padded, then "# unit, allowed" (help on the line above).
 void template_key(std::ostringstream& s, const KeyDecl& k, const std::string& value,
                   bool commented) {
-  s << "# " << k.help << "\n";
-  std::string line = (commented ? "# " : "") + k.key + " = " + value;
+  std::string comment = "#";  // the help, wrapped at 100 columns
+  std::istringstream words(k.help);
+  for (std::string w; words >> w;) {
+    if (comment.size() + 1 + w.size() > 100) {
+      s << comment << "\n";
+      comment = "#";
+    }
+    comment += ' ';
+    comment += w;
+  }
+  s << comment << "\n";
+  std::string line = commented ? "# " : "";
+  line += k.key;
+  line += " = ";
+  line += value;
   std::string note = k.unit;
   const std::string allowed = allowed_text(k);
-  if (!allowed.empty()) note += (note.empty() ? "" : ", ") + allowed;
+  if (!allowed.empty()) {
+    if (!note.empty()) note += ", ";
+    note += allowed;
+  }
   if (!note.empty()) {
     if (line.size() < 30) line.resize(30, ' ');
-    line += "   # " + note;
+    line += "   # ";
+    line += note;
   }
   s << line << "\n";
 }

@@ -30,6 +30,7 @@ TEXT_SUFFIXES = {".csv", ".out", ".1", ".2", ".3", ".4", ".hst", ".mmx", ".cfg",
 SKIP_KEY = re.compile(r"seconds|elapsed|time|date|version|command|host|wall|_s$|memory|rss",
                       re.IGNORECASE)
 NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^[-+]?(nan|inf)$", re.IGNORECASE)
+TIMING = re.compile(r"\b\d+(\.\d+)?(e[-+]?\d+)? s\b")
 SPLIT = re.compile(r"[\s,;\"=<>/]+")
 
 
@@ -134,6 +135,9 @@ def compare_json(path, old_text, new_text, rep):
             rep.note(path, rel)
             if rel > rep.tol:
                 rep.failures.append(f"{path}: {k}: {x} became {y} (relative {rel:.3e})")
+        elif isinstance(x, str) and isinstance(y, str) and \
+                TIMING.sub("<t> s", x) == TIMING.sub("<t> s", y):
+            continue  # a text that differs only in the times it quotes
         elif x != y:
             rep.failures.append(f"{path}: {k}: {x!r} became {y!r}")
 

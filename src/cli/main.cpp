@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/Error.hpp"
+#include "core/Version.hpp"
 #include "io/CaseReader.hpp"
 #include "io/CaseSchema.hpp"
 #include "pipeline/CheckCommand.hpp"
@@ -43,8 +44,8 @@ int main(int argc, char** argv) {
       "Shell-FE dry modes, Green-function panel fluid solution, energy-conserving pressure "
       "transfer\n"
       "(LF-S), complete hydrostatic stiffness, RAOs, displacements and stresses."};
+  app.set_version_flag("--version", std::string("flexwave ") + flexwave::kFlexwaveVersion);
   app.require_subcommand(1);
-  app.set_version_flag("--version", "flexwave 0.1.0");
 
   CaseArgs run_args, modes_args, hydro_args, hydrostatics_args, render_args, check_args,
       transfer_args, compare_args;

@@ -25,7 +25,15 @@ std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
-std::string without_first_line(const std::string& s) { return s.substr(s.find('\n') + 1); }
+// The settings without their first line (which names the file read) and the "# default" marks
+// (a default written out reads back as a given value).
+std::string settings_body(const std::string& s) {
+  std::string body = s.substr(s.find('\n') + 1);
+  const std::string mark = "   # default";
+  for (auto at = body.find(mark); at != std::string::npos; at = body.find(mark, at))
+    body.erase(at, mark.size());
+  return body;
+}
 
 double default_number(const char* section, const char* key) {
   return std::get<double>(case_key(section, key).default_value);
@@ -49,8 +57,7 @@ TEST(CaseSchema, EffectiveSettingsReadBackToThemselves) {
     const CaseSpec c = read_case(dir);
     EXPECT_THAT(c.effective_settings, HasSubstr("[smoothing]\nmethod = \"LF-S\"")) << name;
     const CaseSpec back = parse_case(c.effective_settings, "effective.toml", dir);
-    EXPECT_EQ(without_first_line(back.effective_settings), without_first_line(c.effective_settings))
-        << name;
+    EXPECT_EQ(settings_body(back.effective_settings), settings_body(c.effective_settings)) << name;
     EXPECT_EQ(back.periods, c.periods) << name;
     EXPECT_EQ(back.headings_deg, c.headings_deg) << name;
     EXPECT_EQ(back.structure.parameters, c.structure.parameters) << name;
@@ -133,7 +140,7 @@ TEST(CaseSchema, RangesAreCheckedWhereTheCaseIsRead) {
     } catch (const InputError& e) {
       EXPECT_THAT(e.what(), HasSubstr("bad.toml:"));
       EXPECT_THAT(e.what(), HasSubstr("[smoothing] key '" + key + "' = 0"));
-      EXPECT_THAT(e.what(), HasSubstr("(0, inf)"));
+      EXPECT_THAT(e.what(), HasSubstr("give a value in (0, inf]"));
     }
   }
 }
