@@ -124,10 +124,10 @@ ElementSetSpec read_set(Reader& s, const CaseSpec& c) {
   e.material = s.string("material");
   auto it = c.materials.find(e.material);
   if (it == c.materials.end())
-    throw InputError(s.where(s.node("material")),
-                     "element set '" + e.name + "' uses material '" + e.material +
-                         "' which is not defined",
-                     "add a [materials." + e.material + "] table");
+    throw InputError(
+        s.where(s.node("material")),
+        "element set '" + e.name + "' uses material '" + e.material + "' which is not defined",
+        "add a [materials." + e.material + "] table");
   if (!e.massless && !it->second.density)
     throw InputError(s.where(s.node("material")),
                      "element set '" + e.name + "' carries mass but material '" + e.material +

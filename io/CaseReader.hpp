@@ -23,5 +23,4 @@ CaseSpec read_case(const std::filesystem::path& path);
 CaseSpec parse_case(const std::string& text, const std::filesystem::path& source_name,
                     const std::filesystem::path& base_dir);
 
-
 }  // namespace flexwave

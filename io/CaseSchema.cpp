@@ -2,8 +2,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
 #include <cstdlib>
+#include <sstream>
 
 #include "core/Error.hpp"
 
@@ -64,8 +64,8 @@ KeyDecl integer(std::string s, std::string n, DefaultValue d, Bounds b, std::str
       key(std::move(s), std::move(n), KeyType::integer, "", std::move(d), std::move(help)), b);
 }
 
-const std::vector<std::string> kMeshFormats{"gdf",     "nemoh",   "pnl", "gmsh",
-                                            "abaqus",  "nastran", "assimp"};
+const std::vector<std::string> kMeshFormats{"gdf",    "nemoh",   "pnl",   "gmsh",
+                                            "abaqus", "nastran", "assimp"};
 
 // The reading options of a mesh file, the same in [structure] and [fluid].
 void add_mesh_file_keys(std::vector<KeyDecl>& v, const std::string& s) {
@@ -106,9 +106,9 @@ void add_top_and_environment(std::vector<KeyDecl>& v) {
   v.push_back(key("", "description", KeyType::string, "", std::string(), "one line for reports"));
   v.push_back(number("environment", "water_density", "kg/m^3", 1025.0, kPositive, "rho"));
   v.push_back(number("environment", "gravity", "m/s^2", 9.80665, kPositive, "g"));
-  v.push_back(with_example(number("materials.*", "youngs_modulus", "Pa", Required{}, kPositive,
-                                  "Young's modulus E"),
-                           "7.9e7"));
+  v.push_back(with_example(
+      number("materials.*", "youngs_modulus", "Pa", Required{}, kPositive, "Young's modulus E"),
+      "7.9e7"));
   v.push_back(number("materials.*", "poisson_ratio", "", 0.3, Bounds{0.0, 0.5, false, true},
                      "Poisson's ratio nu"));
   v.push_back(with_example(
@@ -132,11 +132,11 @@ void add_structure(std::vector<KeyDecl>& v) {
           "materials, shell sections, element sets and CONM2 point masses from the file; "
           "[[structure.sets]] optional (an entry overrides the file's set)"),
       "\"model.inp\""));
-  v.push_back(with_example(
-      number("structure", "element_size", "m", Required{}, kPositive,
-             "required with a generator: target element edge; each bay between plate "
-             "intersections is cut into ceil(bay / size) equal cells"),
-      "0.762"));
+  v.push_back(
+      with_example(number("structure", "element_size", "m", Required{}, kPositive,
+                          "required with a generator: target element edge; each bay between plate "
+                          "intersections is cut into ceil(bay / size) equal cells"),
+                   "0.762"));
   v.push_back(with_example(key("structure.sets", "name", KeyType::string, "", Required{},
                                "element set (mesh group); every set of the mesh needs one entry "
                                "and every entry a set"),
@@ -144,9 +144,9 @@ void add_structure(std::vector<KeyDecl>& v) {
   v.push_back(with_example(
       number("structure.sets", "thickness", "m", Required{}, kPositive, "shell thickness"),
       "0.03048"));
-  v.push_back(with_example(key("structure.sets", "material", KeyType::string, "", Required{},
-                               "a table of [materials]"),
-                           "\"plate\""));
+  v.push_back(with_example(
+      key("structure.sets", "material", KeyType::string, "", Required{}, "a table of [materials]"),
+      "\"plate\""));
   v.push_back(flag("structure.sets", "massless", false,
                    "the set stiffens but carries no mass (the seed's bulkheads)"));
 }
@@ -155,9 +155,9 @@ void add_rigid_body_modes_output(std::vector<KeyDecl>& v) {
   v.push_back(with_example(number("rigid_body", "mass", "kg", Absent{}, kPositive,
                                   "absent = the displaced mass rho V of the fluid mesh"),
                            "1.0"));
-  v.push_back(with_example(key("rigid_body", "centre_of_gravity", KeyType::vec3, "m", Required{},
-                               "[x, y, z] of G"),
-                           "[0.0, 0.0, 0.0]"));
+  v.push_back(with_example(
+      key("rigid_body", "centre_of_gravity", KeyType::vec3, "m", Required{}, "[x, y, z] of G"),
+      "[0.0, 0.0, 0.0]"));
   v.push_back(with_example(with_range(key("rigid_body", "radii_of_gyration", KeyType::vec3, "m",
                                           Required{}, "[k_xx, k_yy, k_zz] about G"),
                                       kPositive),
@@ -210,24 +210,24 @@ void add_fluid_and_waves(std::vector<KeyDecl>& v) {
                                           "step } ([waves.periods])"),
                                       kPositive),
                            "{ start = 2.0, stop = 18.0, step = 1.0 }"));
-  v.push_back(with_example(
-      with_range(key("waves", "headings", KeyType::numbers, "deg", Required{},
-                     "wave headings: 0 = waves towards +x, counter-clockwise about z"),
-                 kHeading),
-      "[0.0, 30.0, 45.0, 90.0]"));
+  v.push_back(
+      with_example(with_range(key("waves", "headings", KeyType::numbers, "deg", Required{},
+                                  "wave headings: 0 = waves towards +x, counter-clockwise about z"),
+                              kHeading),
+                   "[0.0, 30.0, 45.0, 90.0]"));
   for (const char* k : {"start", "stop", "step"})
-    v.push_back(with_example(
-        number("waves.periods", k, "s", Required{}, kPositive,
-               std::string(k) + " of the evenly spaced periods (start <= stop)"),
-        "1.0"));
+    v.push_back(
+        with_example(number("waves.periods", k, "s", Required{}, kPositive,
+                            std::string(k) + " of the evenly spaced periods (start <= stop)"),
+                     "1.0"));
 }
 
 void add_patches(std::vector<KeyDecl>& v) {
   const std::string s = "patches";
-  v.push_back(with_example(
-      choice(s, "type", Required{}, {"plane", "cylinder", "polar", "sphere", "wigley"},
-             "the patch's parametric surface (seed chapters 3-4)"),
-      "\"plane\""));
+  v.push_back(
+      with_example(choice(s, "type", Required{}, {"plane", "cylinder", "polar", "sphere", "wigley"},
+                          "the patch's parametric surface (seed chapters 3-4)"),
+                   "\"plane\""));
   v.push_back(with_example(
       key(s, "groups", KeyType::strings, "", Required{}, "fluid and structural groups it covers"),
       "[\"bottom\"]"));
@@ -235,8 +235,8 @@ void add_patches(std::vector<KeyDecl>& v) {
                   "a point of the axis (cylinder, polar), the centre (sphere)"));
   v.push_back(key(s, "axis", KeyType::vec3, "", V3{0.0, 0.0, 1.0},
                   "axis direction (normalised); cylinder and polar along x: [1, 0, 0]"));
-  v.push_back(number(s, "radius", "m", 0.0, kNonNegative,
-                     "required (> 0) for cylinder, polar and sphere"));
+  v.push_back(
+      number(s, "radius", "m", 0.0, kNonNegative, "required (> 0) for cylinder, polar and sphere"));
   for (const char* k : {"length", "beam", "draft"}) {
     KeyDecl e = number(s, k, "m", Absent{}, kPositive,
                        "extent of a structure read from a file: plane and wigley take length "
@@ -335,12 +335,12 @@ void add_render(std::vector<KeyDecl>& v) {
                      "the fluid mesh beside the structural mesh on one colour scale, or one"));
   v.push_back(
       choice(s, "part", std::string("real"), {"real", "imag", "abs"}, "pressure fields: part"));
-  v.push_back(with_example(number(s, "period", "s", Required{}, kPositive,
-                                  "pressure fields: one of [waves] periods"),
-                           "5.0"));
-  v.push_back(with_example(number(s, "heading", "deg", Required{}, kHeading,
-                                  "pressure fields: one of [waves] headings"),
-                           "30.0"));
+  v.push_back(with_example(
+      number(s, "period", "s", Required{}, kPositive, "pressure fields: one of [waves] periods"),
+      "5.0"));
+  v.push_back(with_example(
+      number(s, "heading", "deg", Required{}, kHeading, "pressure fields: one of [waves] headings"),
+      "30.0"));
   v.push_back(with_example(integer(s, "mode", Required{}, Bounds{1, 506},
                                    "field = \"mode\": 1-based mode number (7 = the first "
                                    "flexible mode), at most the case's mode count"),
@@ -369,12 +369,16 @@ std::vector<SectionDecl> build_sections() {
   std::vector<SectionDecl> s;
   s.push_back({"", false, "top level", {}, {}});
   s.push_back({"environment", false, "the water", {}, {}});
-  s.push_back({"materials.*", false, "one table per material, any name",
+  s.push_back({"materials.*",
+               false,
+               "one table per material, any name",
                {{{"youngs_modulus", "7.9e7"}, {"density", "10068.0"}},
                 {{"youngs_modulus", "7.9e7"}, {"density", "30897.0"}},
                 {{"youngs_modulus", "7.9e7"}, {"density", ""}}},
                {"plate", "deck", "bulkhead"}});
-  s.push_back({"structure", false, "the structural model",
+  s.push_back({"structure",
+               false,
+               "the structural model",
                {{{"generator", "\"barge\""},
                  {"length", "30.48"},
                  {"beam", "7.3152"},
@@ -391,22 +395,23 @@ std::vector<SectionDecl> build_sections() {
     sets.push_back(e);
   }
   sets.push_back({{"name", "\"deck\""}, {"thickness", "0.03048"}, {"material", "\"deck\""}});
-  s.push_back({"structure.sets", true,
+  s.push_back({"structure.sets",
+               true,
                "one per element set of the mesh; required unless rigid or a model file gives "
                "the sections",
                sets,
                {}});
   s.push_back({"rigid_body", false, "required when rigid = true, not allowed otherwise", {}, {}});
-  s.push_back({"modes", false, "the dry modes",
-               {{{"reference_point", "[-15.24, 0.0, -1.2192]"}}},
-               {}});
+  s.push_back(
+      {"modes", false, "the dry modes", {{{"reference_point", "[-15.24, 0.0, -1.2192]"}}}, {}});
   s.push_back({"output", false, "result points (the table holds only [[output.points]])", {}, {}});
   s.push_back({"output.points", true, "displacements and stresses reported here", {{}}, {}});
   s.push_back({"fluid", false, "the fluid panel mesh", {{{"generator", "\"barge\""}}}, {}});
   s.push_back({"waves", false, "periods and headings", {}, {}});
-  s.push_back({"waves.periods", false, "evenly spaced periods, in place of a periods array", {},
-               {}});
-  s.push_back({"patches", true,
+  s.push_back(
+      {"waves.periods", false, "evenly spaced periods, in place of a periods array", {}, {}});
+  s.push_back({"patches",
+               true,
                "parametric patches of the wetted surface for the transfer; generators have a "
                "default, a structure from a file needs them",
                {},
@@ -414,7 +419,8 @@ std::vector<SectionDecl> build_sections() {
   s.push_back({"smoothing", false, "the transfers between the meshes", {}, {}});
   s.push_back({"hydrostatics", false, "the hydrostatic stiffness of a flexible structure", {}, {}});
   s.push_back({"response", false, "the equations of motion", {}, {}});
-  s.push_back({"render", false,
+  s.push_back({"render",
+               false,
                "the default images of `flexwave run`; absent = the first four flexible dry "
                "modes on the structural mesh",
                {},
@@ -444,17 +450,28 @@ bool Bounds::is_everything() const { return std::isinf(lo) && std::isinf(hi); }
 
 std::string_view type_name(KeyType t) {
   switch (t) {
-    case KeyType::string: return "string";
-    case KeyType::choice: return "string";
-    case KeyType::path: return "path";
-    case KeyType::number: return "number";
-    case KeyType::integer: return "integer";
-    case KeyType::boolean: return "bool";
-    case KeyType::numbers: return "numbers";
-    case KeyType::number_or_numbers: return "number or numbers";
-    case KeyType::strings: return "strings";
-    case KeyType::vec3: return "[x, y, z]";
-    case KeyType::camera: return "preset or table";
+    case KeyType::string:
+      return "string";
+    case KeyType::choice:
+      return "string";
+    case KeyType::path:
+      return "path";
+    case KeyType::number:
+      return "number";
+    case KeyType::integer:
+      return "integer";
+    case KeyType::boolean:
+      return "bool";
+    case KeyType::numbers:
+      return "numbers";
+    case KeyType::number_or_numbers:
+      return "number or numbers";
+    case KeyType::strings:
+      return "strings";
+    case KeyType::vec3:
+      return "[x, y, z]";
+    case KeyType::camera:
+      return "preset or table";
   }
   return "?";
 }

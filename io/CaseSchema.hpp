@@ -63,7 +63,7 @@ struct KeyDecl {
 };
 
 struct SectionDecl {
-  std::string name;  // as in KeyDecl::section
+  std::string name;    // as in KeyDecl::section
   bool array = false;  // [[name]]: an array of tables
   std::string help;
   // print-defaults: each entry is one table of example key = literal lines ("*" in name: the

@@ -35,9 +35,8 @@ void SettingsBlock::write(std::ostream& os) const {
   for (const auto& c : children) c->write(os);
 }
 
-CaseTableReader::CaseTableReader(const toml::table& t, std::string schema_section,
-                                 std::string name, const std::filesystem::path& file,
-                                 SettingsBlock& block)
+CaseTableReader::CaseTableReader(const toml::table& t, std::string schema_section, std::string name,
+                                 const std::filesystem::path& file, SettingsBlock& block)
     : t_(t),
       schema_section_(std::move(schema_section)),
       name_(std::move(name)),
@@ -68,8 +67,7 @@ const KeyDecl& CaseTableReader::decl(const std::string& key) const {
   return case_key(schema_section_, key);
 }
 
-void CaseTableReader::record(const std::string& key, const std::string& literal,
-                             bool defaulted) {
+void CaseTableReader::record(const std::string& key, const std::string& literal, bool defaulted) {
   block_.lines.push_back(key + " = " + literal + (defaulted ? "   # default" : ""));
 }
 
@@ -134,8 +132,7 @@ int CaseTableReader::integer(const std::string& key, std::optional<int> default_
   if (!v) throw InputError(where(n), key_name(key) + " must be an integer");
   if (*v < lo || *v > hi)
     throw InputError(where(n), key_name(key) + " = " + std::to_string(*v) + " is out of range",
-                     "give an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                         "]");
+                     "give an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   record(key, std::to_string(*v), false);
   return static_cast<int>(*v);
 }
@@ -256,8 +253,7 @@ std::vector<std::string> CaseTableReader::strings(const std::string& key) {
 const toml::table* CaseTableReader::table(const std::string& key, bool required) {
   const toml::node* n = node(key);
   if (!n) {
-    if (required)
-      missing(key, "add a [" + (name_.empty() ? key : name_ + "." + key) + "] table");
+    if (required) missing(key, "add a [" + (name_.empty() ? key : name_ + "." + key) + "] table");
     return nullptr;
   }
   const toml::table* t = n->as_table();

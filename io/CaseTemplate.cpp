@@ -27,7 +27,8 @@ std::string allowed_text(const KeyDecl& k) {
     case KeyType::number_or_numbers:
     case KeyType::vec3:
       return k.range.is_everything() ? std::string() : k.range.text();
-    default: return "";
+    default:
+      return "";
   }
 }
 
@@ -103,8 +104,9 @@ void template_section(std::ostringstream& s, const SectionDecl& sec) {
   using Entry = std::vector<std::pair<std::string, std::string>>;
   const std::vector<Entry> entries = sec.examples.empty() ? std::vector<Entry>{{}} : sec.examples;
   const bool optional_table = sec.name == "rigid_body" || sec.name == "waves.periods" ||
-                              sec.name == "patches" || sec.name == "render" || sec.name == "render.camera" ||
-                              sec.name == "render.images" || sec.name == "render.images.camera";
+                              sec.name == "patches" || sec.name == "render" ||
+                              sec.name == "render.camera" || sec.name == "render.images" ||
+                              sec.name == "render.images.camera";
   for (std::size_t e = 0; e < entries.size(); ++e) {
     std::string name = sec.name;
     if (name == "materials.*") name = "materials." + sec.example_names.at(e);

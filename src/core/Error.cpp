@@ -16,7 +16,8 @@ namespace {
 // The path below the repository root (the part after the last "/src/", "/io/", ... is kept whole).
 std::string source_path(const char* file) {
   const std::string f(file);
-  for (const char* root : {"/src/", "/io/", "/solver/", "/transfer/", "/hydrostatics/", "/render/"}) {
+  for (const char* root :
+       {"/src/", "/io/", "/solver/", "/transfer/", "/hydrostatics/", "/render/"}) {
     const auto at = f.rfind(root);
     if (at != std::string::npos) return f.substr(at + 1);
   }

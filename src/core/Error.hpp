@@ -41,8 +41,7 @@ class InternalError : public std::logic_error {
 
 // Always on (also in Release): throws flexwave::InternalError naming this file and line when
 // `condition` is false. For contracts between our own functions, never for user input.
-#define FLEXWAVE_CHECK(condition, message)                                      \
-  do {                                                                          \
-    if (!(condition))                                                           \
-      throw ::flexwave::InternalError(__FILE__, __LINE__, #condition, message); \
+#define FLEXWAVE_CHECK(condition, message)                                                      \
+  do {                                                                                          \
+    if (!(condition)) throw ::flexwave::InternalError(__FILE__, __LINE__, #condition, message); \
   } while (false)

@@ -9,41 +9,13 @@
 
 #include "core/Error.hpp"
 #include "pipeline/Format.hpp"
+#include "pipeline/GeneratorRegistry.hpp"
 #include "transfer/SpherePatch.hpp"
 
 namespace flexwave {
 namespace {
 
 using detail::fmt;
-
-// One [[patches]] entry that a generator's wetted surface needs. Plane entries stand for the
-// unfolded box and carry no geometry; curved ones are checked against the generator's axis point
-// (origin), axis direction (any sign) and radius.
-struct NeededPatch {
-  std::string type;
-  std::vector<std::string> groups;
-  bool curved = false;
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  std::optional<Eigen::Vector3d> axis;  // absent: not checked (the sphere)
-  double radius = 0;
-};
-
-NeededPatch plane(std::vector<std::string> groups) {
-  NeededPatch n;
-  n.type = "plane";
-  n.groups = std::move(groups);
-  return n;
-}
-
-NeededPatch curved(std::string type, std::vector<std::string> groups, const Eigen::Vector3d& origin,
-                   std::optional<Eigen::Vector3d> axis, double radius) {
-  return {std::move(type), std::move(groups), true, origin, std::move(axis), radius};
-}
-
-struct GeneratorSurface {
-  std::vector<NeededPatch> patches;
-  ParametricDomain domain;
-};
 
 std::string vec(const Eigen::Vector3d& v) {
   std::string s("[");  // appended, not "[" + ...: GCC 12's -Wrestrict false positive
@@ -78,38 +50,7 @@ std::string needed_toml(const std::vector<NeededPatch>& needed) {
 }
 
 GeneratorSurface generator_surface(const CaseSpec& c) {
-  const MeshSource& s = c.structure;
-  const auto param = [&](const char* key) { return s.parameters.at(key); };
-  const std::string& g = s.generator;
-  const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
-  if (g == "barge")
-    return {{plane({"bottom", "side", "end"})},
-            box_domain(param("length"), param("beam"), param("draft"))};
-  if (g == "box")
-    return {{plane({"bottom", "side_xpos", "side_xneg", "side_ypos", "side_yneg"})},
-            box_domain(param("length"), param("beam"), param("draft"))};
-  if (g == "halfcylinder") {
-    const double r = param("radius");
-    return {{curved("cylinder", {"body"}, Eigen::Vector3d::Zero(), ex, r),
-             curved("polar", {"end"}, Eigen::Vector3d::Zero(), ex, r)},
-            half_cylinder_domain(param("length"), r)};
-  }
-  if (g == "cylinder") {
-    const double r = param("radius"), d = param("draft");
-    const Eigen::Vector3d axis_point(0, 0, r - d);
-    return {{curved("cylinder", {"shell"}, axis_point, ex, r),
-             curved("polar", {"end"}, axis_point, ex, r)},
-            cylinder_segment_domain(param("length"), r, d)};
-  }
-  if (g == "hemisphere") {
-    const double r = param("radius");
-    return {{curved("sphere", {"hemisphere"}, Eigen::Vector3d::Zero(), std::nullopt, r)},
-            hemisphere_domain(r)};
-  }
-  throw InputError(c.file.string(),
-                   "no parametric description of the wetted surface for the generator '" + g + "'",
-                   "the transfer supports the barge, box, cylinder, halfcylinder and hemisphere "
-                   "generators");
+  return generator_entry(c.structure.generator, c.file.string()).surface(c.structure);
 }
 
 // The case's [[patches]] against what the generator needs: the same types, each wetted group

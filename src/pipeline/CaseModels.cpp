@@ -4,77 +4,18 @@
 #include <fstream>
 
 #include "core/Error.hpp"
-#include "core/generators/BargeGenerator.hpp"
-#include "core/generators/BoxGenerator.hpp"
-#include "core/generators/CylinderGenerator.hpp"
-#include "core/generators/HalfCylinderGenerator.hpp"
-#include "core/generators/HemisphereGenerator.hpp"
 #include "io/MeshReader.hpp"
 #include "io/StructuralModelReader.hpp"
+#include "pipeline/GeneratorRegistry.hpp"
 #include "solver/fluid/InteriorLid.hpp"
 #include "solver/fluid/PanelMesh.hpp"
 
 namespace flexwave {
 namespace {
 
-double param(const MeshSource& m, const char* key) { return m.parameters.at(key); }
-
 SurfaceMesh generate(const MeshSource& m, double size, bool fluid) {
-  const std::string& g = m.generator;
-  if (g == "barge") {
-    BargeGeometry b;
-    b.length = param(m, "length");
-    b.beam = param(m, "beam");
-    b.depth = param(m, "depth");
-    b.draft = param(m, "draft");
-    b.longitudinal_bulkhead_spacing = param(m, "longitudinal_bulkhead_spacing");
-    b.transverse_bulkhead_spacing = param(m, "transverse_bulkhead_spacing");
-    return fluid ? generate_barge_fluid(b, size) : generate_barge_structure(b, size);
-  }
-  if (g == "cylinder") {
-    CylinderGeometry c;
-    c.length = param(m, "length");
-    c.radius = param(m, "radius");
-    c.draft = param(m, "draft");
-    c.longitudinal_bulkhead_spacing = param(m, "longitudinal_bulkhead_spacing");
-    c.transverse_bulkhead_spacing = param(m, "transverse_bulkhead_spacing");
-    return fluid ? generate_cylinder_fluid(c, size) : generate_cylinder_structure(c, size);
-  }
-  if (g == "box") {
-    BoxGeometry b;
-    b.length = param(m, "length");
-    b.beam = param(m, "beam");
-    b.draft = param(m, "draft");
-    return generate_box_surface(b, size);
-  }
-  if (g == "halfcylinder") {
-    HalfCylinderGeometry h;
-    h.length = param(m, "length");
-    h.radius = param(m, "radius");
-    return generate_half_cylinder_surface(h, size);
-  }
-  if (g == "hemisphere") {
-    HemisphereGeometry h;
-    h.radius = param(m, "radius");
-    const double pi = 3.14159265358979323846;
-    h.waterline_grading = param(m, "waterline_grading");
-    h.volume_preserving = param(m, "volume_preserving") == 1.0;
-    h.area_preserving = param(m, "area_preserving") == 1.0;
-    const auto count = [&](const char* key, double automatic, int minimum) {
-      const double v = param(m, key);
-      if (v != std::floor(v))
-        throw InputError(
-            "case",
-            std::string("hemisphere ") + key + " " + std::to_string(v) + " is not a whole number",
-            "give a panel count such as 24, or 0 for automatic");
-      return v > 0 ? static_cast<int>(v)
-                   : std::max(minimum, static_cast<int>(std::ceil(automatic)));
-    };
-    const int n_lon = count("n_longitude", 2.0 * pi * h.radius / size, 8);
-    const int n_lat = count("n_latitude", 0.5 * pi * h.radius / size, 2);
-    return generate_hemisphere_surface(h, n_lon, n_lat);
-  }
-  throw InputError("case", "unknown generator '" + g + "'");
+  const GeneratorEntry& g = generator_entry(m.generator, "case");
+  return fluid ? g.fluid(m, size) : g.structure(m, size);
 }
 
 }  // namespace
@@ -248,9 +189,8 @@ PanelOptions panel_options(const CaseSpec& c) {
 
 std::vector<std::string> wetted_sets(const CaseSpec& c) {
   if (!c.hydrostatics.wetted_sets.empty()) return c.hydrostatics.wetted_sets;
-  if (c.structure.generator == "barge") return {"bottom", "side", "end"};
-  if (c.structure.generator == "cylinder") return {"shell", "end"};
-  return {};  // a mesh file or a rigid case: every set
+  if (c.structure.generator.empty()) return {};  // a mesh or model file: every set
+  return generator_entry(c.structure.generator, c.file.string()).wetted_sets;
 }
 
 }  // namespace flexwave

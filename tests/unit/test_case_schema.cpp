@@ -41,7 +41,8 @@ double default_number(const char* section, const char* key) {
 
 TEST(CaseSchema, DocKeyTablesAreTheDeclaration) {
   const std::string doc = read_text(test::source_dir() / "docs/CASE_FORMAT.md");
-  const std::string begin = "<!-- schema:begin (generated: flexwave print-defaults --markdown) -->\n";
+  const std::string begin =
+      "<!-- schema:begin (generated: flexwave print-defaults --markdown) -->\n";
   const std::string end = "<!-- schema:end -->";
   const auto a = doc.find(begin), b = doc.find(end);
   ASSERT_NE(a, std::string::npos) << "docs/CASE_FORMAT.md has no schema:begin marker";
@@ -73,10 +74,9 @@ TEST(CaseSchema, EffectiveSettingsReadBackToThemselves) {
 
 TEST(CaseSchema, EffectiveSettingsFillEveryDefaultIn) {
   const CaseSpec c = read_case(test::source_dir() / "cases/box");
-  for (const char* line :
-       {"water_density = 1025.0   # default", "lambda = 1000.0", "energy_patch_elements = 16",
-        "formulation = \"complete\"   # default", "lu_precision = \"mixed\"   # default",
-        "# structural_damping: absent"})
+  for (const char* line : {"water_density = 1025.0   # default", "lambda = 1000.0",
+                           "energy_patch_elements = 16", "formulation = \"complete\"   # default",
+                           "lu_precision = \"mixed\"   # default", "# structural_damping: absent"})
     EXPECT_THAT(c.effective_settings, HasSubstr(line)) << line;
 }
 
@@ -109,7 +109,8 @@ TEST(CaseSchema, CodeDefaultsAreTheSchemaDefaults) {
             default_number("smoothing", "energy_rank_tolerance"));
   EXPECT_EQ(c.smoothing.energy_patch_elements,
             std::get<int>(case_key("smoothing", "energy_patch_elements").default_value));
-  EXPECT_EQ(c.smoothing.method, std::get<std::string>(case_key("smoothing", "method").default_value));
+  EXPECT_EQ(c.smoothing.method,
+            std::get<std::string>(case_key("smoothing", "method").default_value));
   EXPECT_EQ(c.hydrostatics.formulation,
             std::get<std::string>(case_key("hydrostatics", "formulation").default_value));
   EXPECT_EQ(c.render.width, std::get<int>(case_key("render", "width").default_value));
