@@ -7,10 +7,11 @@ add_library(flexwave_test_support STATIC ${support_srcs})
 target_include_directories(flexwave_test_support PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src
   ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexwave_test_support PUBLIC flexwave_pipeline flexwave_transfer GTest::gtest GTest::gmock)
-target_compile_definitions(flexwave_test_support PUBLIC
+# The two paths are private to support/TestSupport.cpp (source_dir(), build_output_dir()): the
+# test sources compile to the same command line in every checkout (ccache hits across clones).
+target_compile_definitions(flexwave_test_support PRIVATE
   FLEXWAVE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  FLEXWAVE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-  FLEXWAVE_BINARY="$<TARGET_FILE:flexwave>")
+  FLEXWAVE_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 # flexwave_test_group(NAME DIR LABEL): every .cpp in DIR becomes one gtest executable whose tests
 # carry LABEL (unit: fast, also run under the sanitizers; verification: against published numbers;

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +12,7 @@
 #include "core/generators/PlateGenerator.hpp"
 #include "io/CalculixDeck.hpp"
 #include "support/CalculixRunner.hpp"
+#include "support/TestSupport.hpp"
 
 namespace flexwave {
 namespace {
@@ -20,25 +20,17 @@ namespace {
 using test_support::CalculixRun;
 using test_support::run_calculix;
 
-// Column f_setA_Hz of refs/plate_free_square_nafems_fv12.csv (elastic modes 1, 2, ...).
+// Column f_setA_Hz of tests/reference_data/plate_free_square_nafems_fv12.csv (elastic modes 1, 2,
+// ... up to the first row without a set-A value).
 std::vector<double> nafems_fv12_frequencies() {
-  const std::string path =
-      std::string(FLEXWAVE_SHARED_DIR) + "/refs/plate_free_square_nafems_fv12.csv";
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << "cannot open " << path;
+  const test::CsvData ref =
+      test::read_reference_csv(test::reference_data_dir() / "plate_free_square_nafems_fv12.csv");
+  const int column = ref.column("f_setA_Hz");
+  EXPECT_GE(column, 0) << "no column f_setA_Hz";
   std::vector<double> frequencies;
-  bool header = true;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::istringstream fields(line);
-    std::string elastic_mode, nafems_mode, f_a;
-    std::getline(fields, elastic_mode, ',');
-    std::getline(fields, nafems_mode, ',');
-    std::getline(fields, f_a, ',');
+  if (column < 0) return frequencies;
+  for (const auto& row : ref.rows) {
+    const std::string& f_a = row[static_cast<std::size_t>(column)];
     if (f_a.empty()) break;
     frequencies.push_back(std::stod(f_a));
   }

@@ -71,15 +71,12 @@ CsvData read_reference_csv(const std::filesystem::path& path) {
 }
 
 std::filesystem::path source_dir() { return FLEXWAVE_SOURCE_DIR; }
-std::filesystem::path shared_dir() { return FLEXWAVE_SHARED_DIR; }
-std::filesystem::path refs_dir() { return shared_dir() / "refs"; }
+std::filesystem::path reference_data_dir() { return source_dir() / "tests" / "reference_data"; }
 
-std::filesystem::path fresh_temp_dir(const std::string& name) {
-  const std::filesystem::path p =
-      std::filesystem::temp_directory_path() / ("flexwave-test-" + name);
-  std::filesystem::remove_all(p);
-  std::filesystem::create_directories(p);
-  return p;
+std::filesystem::path build_output_dir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(FLEXWAVE_BINARY_DIR) / "test-out" / name;
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace flexwave::test

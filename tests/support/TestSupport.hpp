@@ -1,5 +1,5 @@
 // Shared helpers of the test suite: relative errors, observed convergence rates, reading the
-// published reference tables of ../shared/refs, and paths.
+// published reference tables of tests/reference_data, and paths inside the repository.
 #pragma once
 
 #include <filesystem>
@@ -23,12 +23,12 @@ struct CsvData {
 };
 CsvData read_reference_csv(const std::filesystem::path& path);
 
-std::filesystem::path source_dir();  // the repository root
-std::filesystem::path shared_dir();  // ../shared beside it
-std::filesystem::path refs_dir();    // ../shared/refs
+std::filesystem::path source_dir();          // the repository root
+std::filesystem::path reference_data_dir();  // tests/reference_data (its README.md lists the files)
+// <build>/test-out/NAME, created if absent: for a file a test writes for the reader to keep (a
+// scan's table); anything else goes to a TempDir (support/TempDir.hpp).
+std::filesystem::path build_output_dir(const std::string& name);
 // The message of the flexwave::InputError that f throws; a test failure (and "") if it throws none.
 std::string input_error_of(const std::function<void()>& f);
-// A fresh empty temporary directory for one test.
-std::filesystem::path fresh_temp_dir(const std::string& name);
 
 }  // namespace flexwave::test

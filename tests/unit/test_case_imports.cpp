@@ -11,6 +11,7 @@
 #include "core/generators/BoxGenerator.hpp"
 #include "io/CaseReader.hpp"
 #include "pipeline/CaseModels.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace flexwave {
@@ -144,7 +145,8 @@ TEST(CaseImports, FluidMeshOptions) {
   b.beam = 90;
   b.draft = 40;
   const SurfaceMesh full = generate_box_surface(b, 11.25);
-  const auto dir = test::fresh_temp_dir("case_imports_fluid");
+  const test::TempDir dir_tmp("case_imports_fluid");
+  const std::filesystem::path& dir = dir_tmp.path();
   {
     std::ofstream obj(dir / "half.obj");
     // File frame: millimetres, y up (file (x, y, z) = (x, z, -y) of ours, a proper rotation).

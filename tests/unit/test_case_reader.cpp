@@ -10,6 +10,7 @@
 #include "pipeline/CaseModels.hpp"
 #include "pipeline/DefaultCase.hpp"
 #include "solver/structure/ModalAnalysis.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 using flexwave::InputError;
@@ -181,7 +182,8 @@ const char* kTwoQuads = R"(** two quadrilaterals
 }  // namespace
 
 TEST(CaseModels, ZeroAreaElementNamesTheElementAndSet) {
-  const auto dir = flexwave::test::fresh_temp_dir("zero-area");
+  const flexwave::test::TempDir dir_tmp("zero-area");
+  const std::filesystem::path& dir = dir_tmp.path();
   std::string inp = kTwoQuads;
   inp += "*ELEMENT, TYPE=S3, ELSET=plate\n3, 1, 2, 3\n";  // collinear nodes
   const flexwave::CaseSpec c = case_with_mesh(dir, inp, false);
@@ -197,7 +199,8 @@ TEST(CaseModels, ZeroAreaElementNamesTheElementAndSet) {
 }
 
 TEST(CaseModels, ModelWithNoMass) {
-  const auto dir = flexwave::test::fresh_temp_dir("no-mass");
+  const flexwave::test::TempDir dir_tmp("no-mass");
+  const std::filesystem::path& dir = dir_tmp.path();
   const flexwave::CaseSpec c = case_with_mesh(dir, kTwoQuads, true);
   flexwave::SurfaceMesh m = flexwave::build_structural_mesh(c);
   const flexwave::ShellModel model =
@@ -213,7 +216,8 @@ TEST(CaseModels, ModelWithNoMass) {
 }
 
 TEST(CaseModels, MeshFileErrors) {
-  const auto dir = flexwave::test::fresh_temp_dir("mesh-errors");
+  const flexwave::test::TempDir dir_tmp("mesh-errors");
+  const std::filesystem::path& dir = dir_tmp.path();
   std::string inp = kTwoQuads;
   inp += "*ELEMENT, TYPE=S4, ELSET=plate\n3, 1, 2, 99, 4\n";
   const flexwave::CaseSpec c = case_with_mesh(dir, inp, false);
@@ -230,7 +234,8 @@ TEST(CaseModels, MeshFileErrors) {
 }
 
 TEST(CaseModels, SetWithoutMeshGroup) {
-  const auto dir = flexwave::test::fresh_temp_dir("set-group");
+  const flexwave::test::TempDir dir_tmp("set-group");
+  const std::filesystem::path& dir = dir_tmp.path();
   std::string inp = kTwoQuads;
   const flexwave::CaseSpec c = case_with_mesh(dir, inp, false);
   flexwave::SurfaceMesh m = flexwave::build_structural_mesh(c);

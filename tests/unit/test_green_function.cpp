@@ -74,7 +74,7 @@ TEST(GreenFunction, FastMatchesReferenceOnDenseGrid) {
 // Full G = 1/r + 1/r1 + G_w at four points of the gdeepseries test data (e^{+i omega t}
 // convention there: conjugated here), value and gradient with respect to the field point.
 TEST(GreenFunction, MatchesPublishedPointsOfFullGreenFunction) {
-  const auto csv = flexwave::test::read_reference_csv(flexwave::test::refs_dir() /
+  const auto csv = flexwave::test::read_reference_csv(flexwave::test::reference_data_dir() /
                                                       "greenfn_infdepth_gdeepseries_points.csv");
   ASSERT_EQ(csv.rows.size(), 4u);
   auto col = [&](const std::vector<std::string>& row, const std::string& name) {

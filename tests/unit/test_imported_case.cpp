@@ -18,6 +18,7 @@
 #include "pipeline/CaseModels.hpp"
 #include "pipeline/HydroStage.hpp"
 #include "solver/structure/ModalAnalysis.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace {
@@ -245,7 +246,8 @@ double worst_relative(const std::map<std::string, double>& ref,
 TEST(ImportedBoxCase, SameHydrodynamics) {
   const CaseSpec box = flexwave::read_case(flexwave::test::source_dir() / "cases/box");
   const CaseSpec imp = flexwave::read_case(imported_dir());
-  const auto dir = flexwave::test::fresh_temp_dir("imported_box_hydro");
+  const flexwave::test::TempDir dir_tmp("imported_box_hydro");
+  const std::filesystem::path& dir = dir_tmp.path();
   flexwave::Log log(true);
   flexwave::run_hydro_stage(box, dir / "generator", log);
   flexwave::run_hydro_stage(imp, dir / "imported", log);

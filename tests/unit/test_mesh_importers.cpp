@@ -12,6 +12,7 @@
 
 #include "core/Error.hpp"
 #include "io/MeshReader.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace flexwave {
@@ -196,7 +197,8 @@ TEST(MeshImporters, AssimpGltfWithEmbeddedBuffer) {
       R"("}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":12}],)"
       R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,-1],"max":[2,0,0]},)"
       R"({"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"}]})";
-  const auto dir = test::fresh_temp_dir("gltf_import");
+  const test::TempDir dir_tmp("gltf_import");
+  const std::filesystem::path& dir = dir_tmp.path();
   const auto path = dir / "plate.gltf";
   std::ofstream(path) << gltf;
   MeshReadOptions o;
@@ -243,7 +245,8 @@ TEST(MeshImporters, ScaleAndUpOptions) {
 }
 
 TEST(MeshImporters, ReaderChosenByContent) {
-  const auto dir = test::fresh_temp_dir("mesh_detect");
+  const test::TempDir dir_tmp("mesh_detect");
+  const std::filesystem::path& dir = dir_tmp.path();
   std::filesystem::copy_file(data("box.dat"), dir / "nemoh.dat");
   std::filesystem::copy_file(test::source_dir() / "tests/data/structure/plate_small.bdf",
                              dir / "nastran.dat");
@@ -289,7 +292,8 @@ TEST(MeshImporters, GdfInFeetNeedsAScale) {
   std::istringstream in(text);
   EXPECT_THAT(error_of([&] { read_gdf_mesh(in, "ft.gdf"); }),
               HasSubstr("ft.gdf:2: GRAV = 32.174 says the coordinates are in feet"));
-  const auto dir = test::fresh_temp_dir("gdf_feet");
+  const test::TempDir dir_tmp("gdf_feet");
+  const std::filesystem::path& dir = dir_tmp.path();
   std::ofstream(dir / "ft.gdf") << text;
   MeshReadOptions o;
   o.scale = 0.3048;

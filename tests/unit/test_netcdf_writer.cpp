@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "io/NetcdfWriter.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace {
@@ -119,7 +120,8 @@ struct Nc {
 TEST(NetcdfWriter, CapytaineLayoutReadBackWithLibnetcdf) {
   const int n = 8;
   const flexwave::HydroDatabase db = sample(n);
-  const auto dir = flexwave::test::fresh_temp_dir("netcdf_full");
+  const flexwave::test::TempDir dir_tmp("netcdf_full");
+  const std::filesystem::path& dir = dir_tmp.path();
   flexwave::write_netcdf(db, dir / "barge.nc");
   const Nc f(dir / "barge.nc");
   EXPECT_EQ(f.dim("omega"), 3u);
@@ -198,7 +200,8 @@ TEST(NetcdfWriter, CapytaineLayoutReadBackWithLibnetcdf) {
 
 TEST(NetcdfWriter, RigidOnlyFileHasSixDof) {
   const flexwave::HydroDatabase db = sample(9);
-  const auto dir = flexwave::test::fresh_temp_dir("netcdf_rigid");
+  const flexwave::test::TempDir dir_tmp("netcdf_rigid");
+  const std::filesystem::path& dir = dir_tmp.path();
   flexwave::NetcdfOptions o;
   o.rigid_only = true;
   flexwave::write_netcdf(db, dir / "barge_rigid.nc", o);
@@ -213,7 +216,8 @@ TEST(NetcdfWriter, RigidOnlyFileHasSixDof) {
 
 TEST(NetcdfWriter, UnwritablePathIsAClearError) {
   const flexwave::HydroDatabase db = sample(6);
-  const auto dir = flexwave::test::fresh_temp_dir("netcdf_bad");
+  const flexwave::test::TempDir dir_tmp("netcdf_bad");
+  const std::filesystem::path& dir = dir_tmp.path();
   std::filesystem::create_directories(dir / "taken.nc.tmp" / "x");  // a directory in the way
   const std::string msg =
       flexwave::test::input_error_of([&] { flexwave::write_netcdf(db, dir / "taken.nc"); });

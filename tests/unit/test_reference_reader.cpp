@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "io/ReferenceReader.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace {
@@ -42,7 +43,8 @@ TEST(ReferenceReader, HulmeHemisphereFileIsReadAsDimensionalAddedMassAndDamping)
 }
 
 TEST(ReferenceReader, CsvFormatAcceptsOmegaAndModePairsAndPhases) {
-  const auto dir = flexwave::test::fresh_temp_dir("reference_csv");
+  const flexwave::test::TempDir dir_tmp("reference_csv");
+  const std::filesystem::path& dir = dir_tmp.path();
   const auto p = write(dir, "ref.csv",
                        "# a comment\n"
                        "omega_rad_s,heading_deg,mode,quantity,abs,phase_deg\n"
@@ -64,7 +66,8 @@ TEST(ReferenceReader, CsvFormatAcceptsOmegaAndModePairsAndPhases) {
 }
 
 TEST(ReferenceReader, BadCsvIsAClearErrorNamingFileAndLine) {
-  const auto dir = flexwave::test::fresh_temp_dir("reference_bad");
+  const flexwave::test::TempDir dir_tmp("reference_bad");
+  const std::filesystem::path& dir = dir_tmp.path();
   const std::string head = "period_s,heading_deg,mode,quantity,abs,phase_deg\n";
   const auto err = [&](const std::string& body) {
     const auto p = write(dir, "bad.csv", head + body);
@@ -86,7 +89,8 @@ TEST(ReferenceReader, BadCsvIsAClearErrorNamingFileAndLine) {
 }
 
 TEST(ReferenceReader, WamitFilesWithHeaderAndOmegaColumn) {
-  const auto dir = flexwave::test::fresh_temp_dir("reference_wamit");
+  const flexwave::test::TempDir dir_tmp("reference_wamit");
+  const std::filesystem::path& dir = dir_tmp.path();
   // IPEROUT = 2: the first column is omega. One header line (NUMHDR = 1). Abar = 2, Bbar = 0.5.
   write(dir, "w.cfg", "IPEROUT=2\n");
   write(dir, "w.1",

@@ -273,7 +273,7 @@ TEST(RenderContour, GoldenImageOfALitHemisphere) {
   o.field = "f";
   o.units = "m";
   const ContourImage img = render_contours({p}, o);
-  const auto golden = test::source_dir() / "tests/reference_data/render_golden_contour.png";
+  const auto golden = test::reference_data_dir() / "render_golden_contour.png";
   if (std::getenv("FLEXWAVE_UPDATE_GOLDEN")) {
     img.image.write_png(golden);
     GTEST_SKIP() << "wrote " << golden;

@@ -3,6 +3,7 @@
 // elements, a golden image of an RAO-like plot, and input checks.
 #include "core/Error.hpp"
 #include "render/Plot.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 #include <gtest/gtest.h>
@@ -117,7 +118,8 @@ TEST(RenderPlot, MagnitudeAndPhaseStackWithoutOverlap) {
 }
 
 TEST(RenderPlot, SvgHasTheSizeAndOnePathPerSeries) {
-  const auto dir = test::fresh_temp_dir("render-plot-svg");
+  const test::TempDir dir_tmp("render-plot-svg");
+  const std::filesystem::path& dir = dir_tmp.path();
   PlotOptions o;
   o.width = 640;
   o.height = 480;
@@ -172,7 +174,7 @@ TEST(RenderPlot, GoldenImageOfAMagnitudePhasePlot) {
   o.title = "SDOF response";
   o.caption = "golden image";
   const PlotImage p = render_plot(sdof_axes(40), o);
-  const auto golden = test::source_dir() / "tests/reference_data/render_golden_plot.png";
+  const auto golden = test::reference_data_dir() / "render_golden_plot.png";
   if (std::getenv("FLEXWAVE_UPDATE_GOLDEN")) {
     p.image.write_png(golden);
     GTEST_SKIP() << "wrote " << golden;

@@ -15,6 +15,7 @@
 #include "pipeline/ModesStage.hpp"
 #include "pipeline/Pipeline.hpp"
 #include "pipeline/ResponseStage.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 #include <gtest/gtest.h>
@@ -44,7 +45,8 @@ struct BoxRun {
   CaseSpec c;
   ModesOutcome m;
   ResponseOutcome r;
-  std::filesystem::path dir;
+  test::TempDir tmp{"response_pressure_box"};  // removed at the end of the test program
+  std::filesystem::path dir = tmp.path();
 };
 
 const BoxRun& box_run() {
@@ -53,7 +55,6 @@ const BoxRun& box_run() {
     b.c = load_case(test::source_dir() / "cases/box");
     b.c.periods = {10.0};
     b.c.headings_deg = {30.0};
-    b.dir = test::fresh_temp_dir("response_pressure_box");
     Log log(true);
     b.m = run_modes_stage(b.c, b.dir, log);
     ResponseStageOptions o;

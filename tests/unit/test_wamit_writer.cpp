@@ -18,6 +18,7 @@
 #include "io/ReferenceReader.hpp"
 #include "io/WamitWriter.hpp"
 #include "pipeline/HydroExport.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace {
@@ -526,7 +527,8 @@ void check_rosetta(const HydroDatabase& db, const std::filesystem::path& dir) {
 
 TEST(WamitWriter, RigidFilesReadByBemioAndBemrosettaRules) {
   const HydroDatabase db = sample(6, true);
-  const auto dir = flexwave::test::fresh_temp_dir("wamit_rigid");
+  const flexwave::test::TempDir dir_tmp("wamit_rigid");
+  const std::filesystem::path& dir = dir_tmp.path();
   const auto files = flexwave::write_wamit(db, dir);
   EXPECT_EQ(files.files.size(), 8u);
   check_bemio(db, dir);
@@ -537,7 +539,8 @@ TEST(WamitWriter, RigidFilesReadByBemioAndBemrosettaRules) {
 
 TEST(WamitWriter, GeneralizedModesReadByBemioRules) {
   const HydroDatabase db = sample(9, false);
-  const auto dir = flexwave::test::fresh_temp_dir("wamit_generalized");
+  const flexwave::test::TempDir dir_tmp("wamit_generalized");
+  const std::filesystem::path& dir = dir_tmp.path();
   flexwave::write_wamit(db, dir);
   check_bemio(db, dir);
   EXPECT_NE(flexwave::wamit_cfg_text(db).find("NEWMDS=3\n"), std::string::npos);
@@ -548,7 +551,8 @@ TEST(WamitWriter, GeneralizedModesReadByBemioRules) {
 TEST(WamitWriter, RoundTripThroughTheReferenceReader) {
   for (int n : {6, 8}) {
     const HydroDatabase db = sample(n, n == 6);
-    const auto dir = flexwave::test::fresh_temp_dir("wamit_roundtrip");
+    const flexwave::test::TempDir dir_tmp("wamit_roundtrip");
+    const std::filesystem::path& dir = dir_tmp.path();
     flexwave::write_wamit(db, dir);
     flexwave::WamitReadOptions o;
     o.water_density = db.water_density;

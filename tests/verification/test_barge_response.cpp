@@ -13,6 +13,7 @@
 #include "pipeline/HydrostaticsStage.hpp"
 #include "pipeline/ModesStage.hpp"
 #include "pipeline/ResponseStage.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace {
@@ -30,7 +31,8 @@ const BargeRun& barge_run() {
                                flexwave::test::source_dir());
     r.c.periods = {3.0, 5.5, 8.0, 18.0};
     r.c.headings_deg = {0.0, 30.0, 90.0};
-    const std::filesystem::path out = flexwave::test::fresh_temp_dir("barge-response");
+    const flexwave::test::TempDir out_tmp("barge-response");
+    const std::filesystem::path& out = out_tmp.path();
     flexwave::Log log(true);
     flexwave::ModesStageOptions mo;
     mo.write_mode_shapes = false;

@@ -25,6 +25,7 @@
 #include "pipeline/CaseModels.hpp"
 #include "pipeline/ModesStage.hpp"
 #include "pipeline/TransferSetup.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace flexwave {
@@ -44,7 +45,8 @@ struct CurvedResult {
 
 CurvedResult check_case(const std::string& name, const std::vector<double>& periods) {
   const CaseSpec c = read_case(test::source_dir() / "cases" / name);
-  const auto out = test::fresh_temp_dir("curved-" + name);
+  const test::TempDir out_tmp("curved-" + name);
+  const std::filesystem::path& out = out_tmp.path();
   Log log(true);
   ModesStageOptions mo;
   mo.write_mode_shapes = false;

@@ -1,9 +1,9 @@
 // The seed's hemisphere case (cases/hemisphere: R = 45 m, 432 panels, the automatic lid) at every
 // period of docs/CASES.md (6 .. 18 s, K R = 0.56 .. 5.03, through the irregular frequencies near
 // K R = 2.5 and 5): heave added mass and damping within 1 % of Hulme (1982), Table 1
-// (../shared/refs/hulme_hemisphere_heave.csv), interpolated to the case's K R by a cubic through
-// the four nearest tabulated points (in log B for the damping, which falls by a factor 10 over
-// the range); Haskind and pressure-integrated heave forces within 1 %.
+// (tests/reference_data/hulme_hemisphere_heave.csv), interpolated to the case's K R by a cubic
+// through the four nearest tabulated points (in log B for the damping, which falls by a factor 10
+// over the range); Haskind and pressure-integrated heave forces within 1 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,8 +43,8 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
 }  // namespace
 
 TEST(HemisphereCase, SeedMeshWithinOnePercentOfHulmeAtEveryPeriod) {
-  const auto ref =
-      flexwave::test::read_reference_csv(flexwave::test::refs_dir() / "hulme_hemisphere_heave.csv");
+  const auto ref = flexwave::test::read_reference_csv(flexwave::test::reference_data_dir() /
+                                                      "hulme_hemisphere_heave.csv");
   std::vector<double> ka, a_ref, log_b_ref;
   for (const auto& row : ref.rows) {
     ka.push_back(std::stod(row[0]));

@@ -1,5 +1,5 @@
 // Floating hemisphere in infinite depth: heave added mass and damping against Hulme (1982),
-// J. Fluid Mech. 121:443, Table 1 (../shared/refs/hulme_hemisphere_heave.csv), over the whole
+// J. Fluid Mech. 121:443, Table 1 (tests/reference_data/hulme_hemisphere_heave.csv), over the whole
 // tabulated range K a = 0.05 .. 10, on a full (no symmetry) mesh of 48 x 24 = 1152 panels with
 // latitude rows graded towards the waterline (waterline_grading 0.85: the top row 0.15 of the
 // uniform spacing), where the short waves of K a > 3 live (e^{Kz} decays within 1/K = 0.1 a at
@@ -40,8 +40,8 @@ flexwave::PanelSolver hemisphere_solver(int n_lon, int n_lat, bool area_preservi
 }  // namespace
 
 TEST(HemisphereHulme, HeaveAddedMassAndDampingWithinHalfAPercent) {
-  const auto ref =
-      flexwave::test::read_reference_csv(flexwave::test::refs_dir() / "hulme_hemisphere_heave.csv");
+  const auto ref = flexwave::test::read_reference_csv(flexwave::test::reference_data_dir() /
+                                                      "hulme_hemisphere_heave.csv");
   const flexwave::PanelSolver solver = hemisphere_solver(48, 24, true);
   const flexwave::PanelSolver inscribed =
       hemisphere_solver(48, 24, true, true, 0.0);  // uniform rows, shown

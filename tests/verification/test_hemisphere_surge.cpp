@@ -52,8 +52,8 @@ TEST(HemisphereHulme, SurgeAddedMassAndDampingWithinHalfAPercent) {
   // only. As for heave, the table has four decimals, so the error counted is what is left of
   // |ours - Hulme| after half a unit of the last digit (B11 = 0.0317 at K a = 10 has three
   // significant digits), relative to Hulme; the plain relative error is printed.
-  const auto ref = flexwave::test::read_reference_csv(
-      flexwave::test::source_dir() / "tests" / "reference_data" / "hulme_hemisphere_surge.csv");
+  const auto ref = flexwave::test::read_reference_csv(flexwave::test::reference_data_dir() /
+                                                      "hulme_hemisphere_surge.csv");
   ASSERT_EQ(ref.rows.size(), 26u);
   const int flag_column = ref.column("flag");
   ASSERT_GE(flag_column, 0);

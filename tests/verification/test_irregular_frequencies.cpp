@@ -105,7 +105,8 @@ TEST(IrregularFrequencies, Box90x90x40ScanWithAndWithoutLid) {
   const auto nearest =
       static_cast<std::size_t>(std::find(offsets.begin(), offsets.end(), 0.0) - offsets.begin());
 
-  const auto dir = flexwave::test::fresh_temp_dir("irregular_frequencies");
+  // Kept for plotting: under the build tree, not a temporary directory.
+  const std::filesystem::path dir = flexwave::test::build_output_dir("irregular_frequencies");
   std::ofstream csv(dir / "box192_scan.csv");
   csv << "period_s,omega_rad_s,K_1_m,A33_nolid_kg,A33_lid_kg,B33_nolid_Ns_m,B33_lid_Ns_m,"
          "haskind_dX3_nolid,haskind_dX3_lid,haskind_dX1_nolid,haskind_dX1_lid,rcond_nolid,"

@@ -1,7 +1,7 @@
-// Natural frequencies of square plates against published values (../shared/refs):
+// Natural frequencies of square plates against published values (tests/reference_data):
 //  - NAFEMS FV12 free-free thin square plate (10 m x 10 m x 0.05 m, E = 200 GPa, nu = 0.3,
-//    rho = 8000 kg/m^3), refs/plate_free_square_nafems_fv12.csv;
-//  - the simply supported square plate of the same material, refs/plate_ss_square_nafems.csv.
+//    rho = 8000 kg/m^3), plate_free_square_nafems_fv12.csv;
+//  - the simply supported square plate of the same material, plate_ss_square_nafems.csv.
 // Meshes of n x n quadrilaterals (each four triangles about its centre), n = 8, 16, 32; the finest
 // must be within 1 % for the lowest six elastic modes; the observed rate is printed and checked.
 #include <gtest/gtest.h>
@@ -57,7 +57,7 @@ std::vector<double> column(const flexwave::test::CsvData& d, const std::string& 
 }  // namespace
 
 TEST(PlateFrequencies, NafemsFreeSquarePlateFV12) {
-  const auto ref = flexwave::test::read_reference_csv(flexwave::test::refs_dir() /
+  const auto ref = flexwave::test::read_reference_csv(flexwave::test::reference_data_dir() /
                                                       "plate_free_square_nafems_fv12.csv");
   const std::vector<double> a = column(ref, "f_setA_Hz"), b = column(ref, "f_setB_Hz");
   const int sizes[3] = {8, 16, 32};
@@ -98,8 +98,8 @@ TEST(PlateFrequencies, NafemsFreeSquarePlateFV12) {
 }
 
 TEST(PlateFrequencies, SimplySupportedSquarePlate) {
-  const auto ref =
-      flexwave::test::read_reference_csv(flexwave::test::refs_dir() / "plate_ss_square_nafems.csv");
+  const auto ref = flexwave::test::read_reference_csv(flexwave::test::reference_data_dir() /
+                                                      "plate_ss_square_nafems.csv");
   const std::vector<double> fr = column(ref, "f_ref_Hz");
   const int sizes[3] = {8, 16, 32};
   std::vector<std::vector<double>> f;

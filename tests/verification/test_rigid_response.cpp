@@ -16,6 +16,7 @@
 #include "io/CaseReader.hpp"
 #include "pipeline/ModesStage.hpp"
 #include "pipeline/ResponseStage.hpp"
+#include "support/TempDir.hpp"
 #include "support/TestSupport.hpp"
 
 namespace {
@@ -26,8 +27,9 @@ flexwave::ResponseOutcome rigid_outcome(const std::string& name, bool transfer_r
   flexwave::CaseSpec c = flexwave::read_case(flexwave::test::source_dir() / "cases" / name);
   c.smoothing.transfer_rigid_modes = transfer_rigid_modes;
   c.fluid_mixed_precision_lu = mixed_precision_lu;
-  const auto out =
-      flexwave::test::fresh_temp_dir(name + (transfer_rigid_modes ? "-transferred" : "-response"));
+  const flexwave::test::TempDir out_tmp(name +
+                                        (transfer_rigid_modes ? "-transferred" : "-response"));
+  const std::filesystem::path& out = out_tmp.path();
   flexwave::Log log(true);
   flexwave::ModesStageOptions mo;
   mo.write_mode_shapes = false;
