@@ -36,6 +36,25 @@ flexwave_test_group(flexwave_unit_tests unit unit)
 flexwave_test_group(flexwave_verification_tests verification verification)
 flexwave_test_group(flexwave_reference_tests reference reference)
 
+# flexwave_e2e_test(NAME [CODE code] EXPECT regex... COMMAND exe arg...): an end-to-end test that
+# runs the command through e2e/expect_output.cmake, which requires the exit code CODE (0 when not
+# given) and every regex in the command's output (PASS_REGULAR_EXPRESSION alone would ignore the
+# exit code). exe `flexwave` is the built executable.
+function(flexwave_e2e_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "CODE" "EXPECT;COMMAND")
+  if(NOT DEFINED arg_CODE)
+    set(arg_CODE 0)
+  endif()
+  list(POP_FRONT arg_COMMAND exe)
+  if(exe STREQUAL "flexwave")
+    set(exe $<TARGET_FILE:flexwave>)
+  endif()
+  list(JOIN arg_COMMAND "|" args)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=${exe} "-DARGS=${args}" -DCODE=${arg_CODE} "-DEXPECT=${arg_EXPECT}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/expect_output.cmake)
+endfunction()
+
 # End-to-end: the command line on the embedded default case.
 add_test(NAME e2e.modes_default_case
   COMMAND flexwave modes --out ${CMAKE_BINARY_DIR}/test-out/barge-modes)
@@ -46,24 +65,23 @@ add_test(NAME e2e.summary_default_case
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_summary.cmake)
 set_tests_properties(e2e.summary_default_case PROPERTIES LABELS "e2e" DEPENDS e2e.modes_default_case)
 # Bad input through the command line: exit code 2 and a message naming the file.
-add_test(NAME e2e.bad_case_exit_code COMMAND flexwave modes ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bad_unknown_key.toml)
-set_tests_properties(e2e.bad_case_exit_code PROPERTIES LABELS "e2e"
-  PASS_REGULAR_EXPRESSION "bad_unknown_key.toml:[0-9]+: \\[structure\\] key 'lenght' is unknown")
+flexwave_e2e_test(e2e.bad_case_exit_code CODE 2
+  EXPECT "bad_unknown_key.toml:[0-9]+: \\[structure\\] key 'lenght' is unknown"
+  COMMAND flexwave modes ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bad_unknown_key.toml)
+set_tests_properties(e2e.bad_case_exit_code PROPERTIES LABELS "e2e")
 # Every case directory runs (rigid ones are quick; the cylinder is a full shell model).
 foreach(case box halfcylinder hemisphere cylinder)
-  add_test(NAME e2e.modes_${case}
+  flexwave_e2e_test(e2e.modes_${case} EXPECT "weight/buoyancy: .*PASSED"
     COMMAND flexwave modes ${CMAKE_SOURCE_DIR}/cases/${case} --quiet --out ${CMAKE_BINARY_DIR}/test-out/${case})
-  set_tests_properties(e2e.modes_${case} PROPERTIES LABELS "e2e" TIMEOUT 600
-    PASS_REGULAR_EXPRESSION "weight/buoyancy: .*PASSED")
+  set_tests_properties(e2e.modes_${case} PROPERTIES LABELS "e2e" TIMEOUT 600)
 endforeach()
 set_tests_properties(e2e.modes_cylinder PROPERTIES LABELS "e2e;slow")
 # `flexwave hydro`: rigid-body hydrodynamics of the hemisphere case (324 panels, 13 periods, a few
 # seconds), then summary.json and the CSV headers and sizes.
-add_test(NAME e2e.hydro_hemisphere
+flexwave_e2e_test(e2e.hydro_hemisphere EXPECT "equilibrium PASSED"
   COMMAND flexwave hydro ${CMAKE_SOURCE_DIR}/cases/hemisphere --quiet
           --out ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere)
-set_tests_properties(e2e.hydro_hemisphere PROPERTIES LABELS "e2e;hydro" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "equilibrium PASSED")
+set_tests_properties(e2e.hydro_hemisphere PROPERTIES LABELS "e2e;hydro" TIMEOUT 300)
 add_test(NAME e2e.hydro_hemisphere_outputs
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere/hydro
           -DPANELS=432 -DPERIODS=13 -DHEADINGS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_hydro.cmake)
@@ -104,25 +122,24 @@ add_test(NAME e2e.hydrostatics_imbalance_accepted
 set_tests_properties(e2e.hydrostatics_imbalance e2e.hydrostatics_imbalance_accepted PROPERTIES
   LABELS "e2e;hydrostatics" TIMEOUT 600)
 # The formulation key: Riggs's (6.7) + (6.8) runs and is named in the summary.
-add_test(NAME e2e.hydrostatics_riggs
+flexwave_e2e_test(e2e.hydrostatics_riggs EXPECT "flexwave hydrostatics: barge_riggs \\(riggs\\)"
   COMMAND flexwave hydrostatics ${CMAKE_CURRENT_SOURCE_DIR}/e2e/hydrostatics_barge_riggs.toml
           --quiet --out ${CMAKE_BINARY_DIR}/test-out/hydrostatics-riggs)
-set_tests_properties(e2e.hydrostatics_riggs PROPERTIES LABELS "e2e;hydrostatics" TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "flexwave hydrostatics: barge_riggs \\(riggs\\)")
+set_tests_properties(e2e.hydrostatics_riggs PROPERTIES LABELS "e2e;hydrostatics" TIMEOUT 600)
 # `flexwave render`: a pressure-contour image of the hemisphere case at one period (a few seconds,
 # no GPU or display: OSMesa), and a bad field name through the command line.
-add_test(NAME e2e.render_hemisphere
+flexwave_e2e_test(e2e.render_hemisphere
+  EXPECT "images/pressure_total_real_T10_h0.png \\(range -[0-9.]+ \\.\\. [0-9.]+ kPa per m\\)"
   COMMAND flexwave render ${CMAKE_SOURCE_DIR}/cases/hemisphere --field total --part real
           --period 10 --heading 0 --quiet --out ${CMAKE_BINARY_DIR}/test-out/render-hemisphere)
-set_tests_properties(e2e.render_hemisphere PROPERTIES LABELS "e2e;render" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "images/pressure_total_real_T10_h0.png \\(range -[0-9.]+ \\.\\. [0-9.]+ kPa per m\\)")
+set_tests_properties(e2e.render_hemisphere PROPERTIES LABELS "e2e;render" TIMEOUT 300)
 # ... on both meshes: the fluid panels beside the wetted structural mesh (the response stage at the
 # one period, all modes).
-add_test(NAME e2e.render_hemisphere_both
+flexwave_e2e_test(e2e.render_hemisphere_both
+  EXPECT "images/pressure_total_imag_T10_h0.png \\(range -[0-9.]+ \\.\\. [0-9.]+ kPa per m\\)"
   COMMAND flexwave render ${CMAKE_SOURCE_DIR}/cases/hemisphere --field total --part imag
           --period 10 --heading 0 --mesh both --quiet --out ${CMAKE_BINARY_DIR}/test-out/render-hemisphere)
-set_tests_properties(e2e.render_hemisphere_both PROPERTIES LABELS "e2e;render" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "images/pressure_total_imag_T10_h0.png \\(range -[0-9.]+ \\.\\. [0-9.]+ kPa per m\\)")
+set_tests_properties(e2e.render_hemisphere_both PROPERTIES LABELS "e2e;render" TIMEOUT 300)
 add_test(NAME e2e.render_bad_field
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:flexwave>
           "-DARGS=render|${CMAKE_SOURCE_DIR}/cases/hemisphere|--field|velocity" -DCODE=2
@@ -130,38 +147,34 @@ add_test(NAME e2e.render_bad_field
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/expect_failure.cmake)
 set_tests_properties(e2e.render_bad_field PROPERTIES LABELS "e2e;render")
 # `flexwave hydro` also plots the RAOs: PNG and SVG per mode that moves (heave does).
-add_test(NAME e2e.hydro_hemisphere_plots
+flexwave_e2e_test(e2e.hydro_hemisphere_plots EXPECT "<svg[^>]*width=\"900pt\""
   COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere/plots/rao_heave.svg)
 set_tests_properties(e2e.hydro_hemisphere_plots PROPERTIES LABELS "e2e;hydro;render"
-  DEPENDS e2e.hydro_hemisphere PASS_REGULAR_EXPRESSION "<svg[^>]*width=\"900pt\"")
-# `flexwave run` on a rigid case through the command line: the response tables of both paths.
-add_test(NAME e2e.run_box
+  DEPENDS e2e.hydro_hemisphere)
+# `flexwave run` on a rigid case through the command line: the response tables of both paths, and
+# the case's [render] image (the total pressure on the fluid mesh beside the structural mesh)
+# listed at the end of the run.
+flexwave_e2e_test(e2e.run_box EXPECT "results in" "image .*images/pressure_total_real_T10_h30.png"
   COMMAND flexwave run ${CMAKE_SOURCE_DIR}/cases/box --quiet --out ${CMAKE_BINARY_DIR}/test-out/box-run)
-set_tests_properties(e2e.run_box PROPERTIES LABELS "e2e" TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "results in")
+set_tests_properties(e2e.run_box PROPERTIES LABELS "e2e" TIMEOUT 600)
 add_test(NAME e2e.run_box_outputs
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-run/response
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_response.cmake)
 set_tests_properties(e2e.run_box_outputs PROPERTIES LABELS "e2e" DEPENDS e2e.run_box)
-# ... and the case's [render] image: the total pressure on the fluid mesh beside the structural
-# mesh, listed at the end of the run, with the ParaView files of the total pressure.
-set_tests_properties(e2e.run_box PROPERTIES
-  PASS_REGULAR_EXPRESSION "image .*images/pressure_total_real_T10_h30.png")
+# ... the image itself, and the ParaView files of the total pressure.
 add_test(NAME e2e.run_box_images
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-run/images
           -DFILES=pressure_total_real_T10_h30.png -DWIDTH=900 -DHEIGHT=500
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_images.cmake)
-add_test(NAME e2e.run_box_fields
+flexwave_e2e_test(e2e.run_box_fields EXPECT "file=\"fields/pressure_structure_h30_T10.vtu\""
   COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/test-out/box-run/response/pressure_structure_h30.pvd)
-set_tests_properties(e2e.run_box_fields PROPERTIES
-  PASS_REGULAR_EXPRESSION "file=\"fields/pressure_structure_h30_T10.vtu\"")
 set_tests_properties(e2e.run_box_images e2e.run_box_fields PROPERTIES LABELS "e2e;render"
   DEPENDS e2e.run_box)
 # `flexwave transfer` on the box: every pressure method, the generalized forces on both meshes.
-add_test(NAME e2e.transfer_box
+flexwave_e2e_test(e2e.transfer_box
+  EXPECT "GF-S  structural vs fluid generalized forces: worst 0.000 %"
   COMMAND flexwave transfer ${CMAKE_SOURCE_DIR}/cases/box --quiet --out ${CMAKE_BINARY_DIR}/test-out/box-transfer)
-set_tests_properties(e2e.transfer_box PROPERTIES LABELS "e2e" TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "GF-S  structural vs fluid generalized forces: worst 0.000 %")
+set_tests_properties(e2e.transfer_box PROPERTIES LABELS "e2e" TIMEOUT 600)
 add_test(NAME e2e.transfer_box_outputs
   COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_BINARY_DIR}/test-out/box-transfer/transfer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_transfer.cmake)
@@ -191,17 +204,15 @@ set_tests_properties(e2e.check_imbalance e2e.print_defaults PROPERTIES LABELS "e
   TIMEOUT 300)
 # The imported-files box through `flexwave hydro` (the numbers against cases/box are compared in
 # tests/unit/test_imported_case.cpp).
-add_test(NAME e2e.hydro_box_imported
+flexwave_e2e_test(e2e.hydro_box_imported EXPECT "equilibrium PASSED"
   COMMAND flexwave hydro ${CMAKE_SOURCE_DIR}/cases/box_imported --quiet
           --out ${CMAKE_BINARY_DIR}/test-out/hydro-box-imported)
-set_tests_properties(e2e.hydro_box_imported PROPERTIES LABELS "e2e;hydro" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "equilibrium PASSED")
+set_tests_properties(e2e.hydro_box_imported PROPERTIES LABELS "e2e;hydro" TIMEOUT 300)
 # The imported box through the transfer: the [[patches]] extents give the generator's box domain.
-add_test(NAME e2e.transfer_box_imported
+flexwave_e2e_test(e2e.transfer_box_imported EXPECT "LF-S  structural vs fluid generalized forces"
   COMMAND flexwave transfer ${CMAKE_SOURCE_DIR}/cases/box_imported --quiet
           --out ${CMAKE_BINARY_DIR}/test-out/transfer-box-imported)
-set_tests_properties(e2e.transfer_box_imported PROPERTIES LABELS "e2e" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "LF-S  structural vs fluid generalized forces")
+set_tests_properties(e2e.transfer_box_imported PROPERTIES LABELS "e2e" TIMEOUT 300)
 # WAMIT and NetCDF files (issue 8 item 3): `flexwave hydro` on the hemisphere (rigid) and `flexwave
 # run` on the box write them beside their CSV tables.
 add_test(NAME e2e.hydro_hemisphere_exports
@@ -219,27 +230,26 @@ set_tests_properties(e2e.run_box_exports PROPERTIES LABELS "e2e;formats" DEPENDS
 # within 0.5 % (0.43 % and 0.48 % measured, docs VERIFICATION.md); on the case's 1-s grid the cubic
 # interpolation of ours to Hulme's K a adds up to 0.15 % to B at K a = 4 (T = 6.73 s, between our
 # last two periods, where B falls by a factor 2.4): A within 0.5 %, B within 0.7 %.
-add_test(NAME e2e.compare_hemisphere
+flexwave_e2e_test(e2e.compare_hemisphere EXPECT "reference values outside our periods"
   COMMAND flexwave compare ${CMAKE_SOURCE_DIR}/cases/hemisphere
           --reference ${CMAKE_SOURCE_DIR}/cases/hemisphere/reference/hulme_heave.csv --quiet
           --out ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere)
 set_tests_properties(e2e.compare_hemisphere PROPERTIES LABELS "e2e;hydro;formats"
-  DEPENDS e2e.hydro_hemisphere PASS_REGULAR_EXPRESSION "reference values outside our periods")
+  DEPENDS e2e.hydro_hemisphere)
 add_test(NAME e2e.compare_hemisphere_table
   COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere/compare/differences.csv
           "-DROWS=added_mass:3-3:0.005;damping:3-3:0.007" -DMIN_POINTS=14
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_compare.cmake)
 set_tests_properties(e2e.compare_hemisphere_table PROPERTIES LABELS "e2e;hydro;formats"
   DEPENDS e2e.compare_hemisphere)
-add_test(NAME e2e.compare_hemisphere_plot
+flexwave_e2e_test(e2e.compare_hemisphere_plot EXPECT "<svg"
   COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere/compare/plots/added_mass_3-3.svg)
 set_tests_properties(e2e.compare_hemisphere_plot PROPERTIES LABELS "e2e;hydro;formats"
-  DEPENDS e2e.compare_hemisphere PASS_REGULAR_EXPRESSION "<svg")
-add_test(NAME e2e.hydro_hulme_periods
+  DEPENDS e2e.compare_hemisphere)
+flexwave_e2e_test(e2e.hydro_hulme_periods EXPECT "equilibrium PASSED"
   COMMAND flexwave hydro ${CMAKE_CURRENT_SOURCE_DIR}/e2e/hemisphere_hulme_periods.toml --quiet
           --out ${CMAKE_BINARY_DIR}/test-out/hydro-hulme-periods)
-set_tests_properties(e2e.hydro_hulme_periods PROPERTIES LABELS "e2e;hydro;formats" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "equilibrium PASSED")
+set_tests_properties(e2e.hydro_hulme_periods PROPERTIES LABELS "e2e;hydro;formats" TIMEOUT 300)
 add_test(NAME e2e.compare_hulme_periods
   COMMAND flexwave compare ${CMAKE_CURRENT_SOURCE_DIR}/e2e/hemisphere_hulme_periods.toml
           --reference ${CMAKE_SOURCE_DIR}/cases/hemisphere/reference/hulme_heave.csv --quiet
@@ -262,12 +272,12 @@ add_test(NAME e2e.hydro_hemisphere_self
   COMMAND flexwave hydro ${CMAKE_SOURCE_DIR}/cases/hemisphere --quiet
           --out ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere-self)
 set_tests_properties(e2e.hydro_hemisphere_self PROPERTIES LABELS "e2e;hydro;formats" TIMEOUT 300)
-add_test(NAME e2e.compare_hemisphere_own_wamit
+flexwave_e2e_test(e2e.compare_hemisphere_own_wamit EXPECT "rigid modes moved to the origin"
   COMMAND flexwave compare ${CMAKE_SOURCE_DIR}/cases/hemisphere
           --reference ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere-self/hydro/wamit/hemisphere.3
           --out ${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere-self)
 set_tests_properties(e2e.compare_hemisphere_own_wamit PROPERTIES LABELS "e2e;hydro;formats"
-  DEPENDS e2e.hydro_hemisphere_self PASS_REGULAR_EXPRESSION "rigid modes moved to the origin")
+  DEPENDS e2e.hydro_hemisphere_self)
 add_test(NAME e2e.compare_hemisphere_own_wamit_table
   COMMAND ${CMAKE_COMMAND}
           -DFILE=${CMAKE_BINARY_DIR}/test-out/hydro-hemisphere-self/compare/differences.csv
