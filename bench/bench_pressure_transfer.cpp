@@ -84,13 +84,13 @@ int main(int argc, char** argv) {
   double mismatch = 0.0;
   for (int r = 0; r < repeat; ++r) {
     t0 = std::chrono::steady_clock::now();
-    const flexwave::PressureTransferResult all = setup.pressure->apply(p);
+    const flexwave::PressureMappingResult all = setup.pressure->apply(p);
     t_all.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     mismatch = all.work_mismatch.maxCoeff();
     t0 = std::chrono::steady_clock::now();
     for (int f = 0; f < fields; f += batch) {
       const int nb = std::min(batch, fields - f);
-      const flexwave::PressureTransferResult part = setup.pressure->apply(p.middleCols(f, nb));
+      const flexwave::PressureMappingResult part = setup.pressure->apply(p.middleCols(f, nb));
       if (part.structure_forces.cols() != nb) return 3;
     }
     t_batches.push_back(

@@ -660,7 +660,8 @@ CaseSpec parse_case(const std::string& text, const std::filesystem::path& source
     s.pressure_alpha = r.number("pressure_alpha", s.pressure_alpha, kNonNegative, "");
     s.pressure_beta = r.number("pressure_beta", s.pressure_beta, kNonNegative, "");
     s.lambda = r.number("lambda", s.lambda, kNonNegative, "");
-    s.method = r.string("method", s.method, {"LF-S", "GF-S", "GF-F", "pure"});
+    s.method = *pressure_method_named(
+        r.string("method", std::string(case_name(s.method)), pressure_method_keys()));
     s.smoothing_element_size = r.number("element_size", 0.0, kNonNegative, "m");
     s.energy_patch_elements =
         r.integer("energy_patch_elements", s.energy_patch_elements, 1, 100000);

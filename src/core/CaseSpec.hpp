@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/PressureMethod.hpp"
+
 namespace flexwave {
 
 struct MaterialSpec {
@@ -72,15 +74,15 @@ struct PatchSpec {   // a parametric patch of the wetted surface (transfer, seed
 struct SmoothingSpec {
   double displacement_alpha = 100.0, displacement_beta = 1e-7;
   double pressure_alpha = 1.0, pressure_beta = 0.0;
-  double lambda = 1000.0;               // LF-S penalty (dimensionless)
-  std::string method = "LF-S";          // LF-S, GF-S, GF-F, pure
+  double lambda = 1000.0;                        // LF-S penalty (dimensionless)
+  PressureMethod method = PressureMethod::lf_s;  // [smoothing] method: LF-S, GF-S, GF-F, pure
   double smoothing_element_size = 0.0;  // m; 0 = from the meshes (4:1 pressure, 1:1 displacement)
   // The rigid modes on the fluid panels: set exactly from the panel geometry (the default), or
   // transferred from the structural nodes by the same smoothing as the flexible modes (the seed's
   // section 4.4 check of the displacement transfer).
   bool transfer_rigid_modes = false;
   int energy_patch_elements = 16;      // LF-S: structural elements per energy patch, at least
-  double energy_rank_tolerance = 0.0;  // LF-S: PressureTransferOptions::patch_rank_tolerance
+  double energy_rank_tolerance = 0.0;  // LF-S: PressureMappingOptions::patch_rank_tolerance
 };
 
 // [hydrostatics]: the hydrostatic stiffness of a flexible structure (docs/HYDROSTATICS.md).

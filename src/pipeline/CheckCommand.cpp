@@ -577,7 +577,7 @@ std::string effective_settings(const CaseSpec& c) {
   }
   if (c.patches.empty()) s << "# no [[patches]]: the structure generator's default\n";
   const SmoothingSpec& m = c.smoothing;
-  s << "\n[smoothing]\nmethod = " << quoted(m.method) << "\nlambda = " << num(m.lambda)
+  s << "\n[smoothing]\nmethod = " << quoted(case_name(m.method)) << "\nlambda = " << num(m.lambda)
     << "\ndisplacement_alpha = " << num(m.displacement_alpha)
     << "\ndisplacement_beta = " << num(m.displacement_beta)
     << "\npressure_alpha = " << num(m.pressure_alpha)

@@ -229,7 +229,7 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
         Eigen::MatrixXcd p(np, nm + nh);
         p.leftCols(nm) = iwr * f.radiation_potential;
         if (nh > 0) p.rightCols(nh) = iwr * (f.incident_potential + f.scattered_potential);
-        const PressureTransferResult tr = setup.pressure->apply(p);
+        const PressureMappingResult tr = setup.pressure->apply(p);
         // F_ij = i omega f_ij with f_ij = A_ij + i B_ij / omega (PanelSolver.hpp).
         const Eigen::MatrixXcd fs = tr.structure_forces.leftCols(nm) / cd(0.0, w);
         r.structure.added_mass = fs.real();
@@ -258,7 +258,7 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
           if (keep[k][h] || write_field[k][h]) hs.push_back(h);
         if (!hs.empty()) {
           const Eigen::MatrixXcd p_in = iwr * f.incident_potential;
-          const PressureTransferResult ti = setup.pressure->apply(p_in);
+          const PressureMappingResult ti = setup.pressure->apply(p_in);
           const cd minus_iw(0.0, -w);  // velocity = -i omega q
           for (int h : hs) {
             PressureSnapshot ps;

@@ -7,7 +7,7 @@
 // solved on two paths that share m, k, C and B_s:
 //  - fluid path: A, B, F integrated on the fluid panels with the transferred modes;
 //  - structural path: A, B, F integrated on the structural mesh from the transferred pressures
-//    (the generalized forces of transfer/PressureTransfer).
+//    (the generalized forces of transfer/PressureMapping).
 // m, k: the dry modal mass and stiffness; C: the hydrostatic stiffness of stage 5 (flexible) or
 // the classical restoring matrix (rigid cases); B_s: modal structural damping ([response]
 // structural_damping). Time dependence e^{-i omega t}, per unit wave amplitude; output phases are
@@ -77,7 +77,7 @@ struct ResponseInput {
 //   radiation p_R = i omega rho sum_j phi_j (-i omega q_j), total = p_I + p_S + p_R,
 // with q the normal coordinates of the path: on the fluid panels the fluid path's q and the panel
 // pressures; at the structural nodes the structural path's q and the transferred fields, as the
-// pressure that each node's consistent load applies (PressureTransferResult::nodal_forces f_i,
+// pressure that each node's consistent load applies (PressureMappingResult::nodal_forces f_i,
 // p_i = -f_i . a_i / |a_i|^2 with a_i = sum_e A_e n_e / nodes(e) over the wetted elements at the
 // node; exact for a constant field; zero at nodes of no wetted element). Not the smoothed field
 // evaluated at the nodes (node_pressure): that one disagrees with the Gauss-point field that

@@ -17,18 +17,6 @@ using detail::fmt;
 
 namespace {
 
-PressureMethod method_of(const CaseSpec& c) {
-  std::string m = c.smoothing.method;
-  std::transform(m.begin(), m.end(), m.begin(), [](unsigned char ch) { return std::tolower(ch); });
-  if (m == "lf-s") return PressureMethod::lf_s;
-  if (m == "gf-s") return PressureMethod::gf_s;
-  if (m == "gf-f") return PressureMethod::gf_f;
-  if (m == "pure") return PressureMethod::pure;
-  throw InputError(c.file.string(),
-                   "[smoothing] method = \"" + c.smoothing.method + "\" is unknown",
-                   "use one of \"LF-S\", \"GF-S\", \"GF-F\", \"pure\"");
-}
-
 // Structural elements of the wetted sets with every node at or below the still-water plane.
 std::vector<int> wetted_elements_of(const CaseSpec& c, const SurfaceMesh& s, double size) {
   const std::vector<std::string> sets = wetted_sets(c);
@@ -182,8 +170,7 @@ void add_pressure_transfer(const CaseSpec& c, const ModesOutcome& m, TransferSet
   const SurfaceMesh& s = m.model.mesh;
   const SmoothingSpec& sp = c.smoothing;
   const ParametricDomain domain = build_parametric_domain(c);
-  PressureTransferOptions po;
-  po.method = method_of(c);
+  PressureMappingOptions po;
   po.smoothing.alpha = sp.pressure_alpha;
   po.smoothing.beta = sp.pressure_beta;
   po.lambda = sp.lambda;
@@ -193,13 +180,13 @@ void add_pressure_transfer(const CaseSpec& c, const ModesOutcome& m, TransferSet
   // Mesh nodes come first among the FE nodes (then the quadrilaterals' centres).
   StructuralSurface st{s, t.wetted_elements,
                        translations_of(m.modes.shapes).topRows(3 * s.node_count())};
-  t.pressure = std::make_unique<PressureTransfer>(
-      SmoothingMesh(domain, grids_for_size(domain, h_pressure)),
-      fluid_panels(t.fluid, t.centroid_modes), std::move(st), po);
+  t.pressure =
+      make_pressure_mapping(sp.method, SmoothingMesh(domain, grids_for_size(domain, h_pressure)),
+                            fluid_panels(t.fluid, t.centroid_modes), std::move(st), po);
   log.info("transfer", "pressures to the structure: " + t.pressure->summary().text() + " (" +
                            fmt("%.2f", watch.seconds()) + " s)");
   t.summary["pressure_smoothing_element_size_m"] = h_pressure;
-  t.summary["pressure_method"] = to_string(po.method);
+  t.summary["pressure_method"] = to_string(sp.method);
   t.summary["lambda"] = po.lambda;
   t.summary["seconds"]["pressure_setup"] = watch.seconds();
 }

@@ -15,7 +15,7 @@
 #include "core/Log.hpp"
 #include "core/SurfaceMesh.hpp"
 #include "pipeline/ModesStage.hpp"
-#include "transfer/PressureTransfer.hpp"
+#include "transfer/PressureMapping.hpp"
 
 namespace flexwave {
 
@@ -38,7 +38,7 @@ struct TransferSetup {
   // The arm at which rotations are compared with translations (per unit displacement there): the
   // fluid mesh's largest half-extent, m.
   double rotation_arm = 1.0;
-  std::unique_ptr<PressureTransfer> pressure;
+  std::unique_ptr<PressureMapping> pressure;
   nlohmann::json summary;
 };
 

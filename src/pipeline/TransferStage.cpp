@@ -26,7 +26,7 @@ using cd = std::complex<double>;
 
 struct Method {
   const char* name;  // the case file's spelling
-  std::unique_ptr<PressureTransfer> pressure;
+  std::unique_ptr<PressureMapping> pressure;
   std::string failure;
   double worst = 0;  // max over fields of max_i |F_struct - F_fluid| / max_i |F_fluid|
 };
@@ -52,16 +52,16 @@ int run_transfer(const CaseSpec& c, const std::string& toml_text, const RunOptio
   TransferSetup base = build_mode_transfer(c, m, log);
   const nlohmann::json mode_summary = base.summary;  // before any method adds its own keys
   std::vector<Method> methods;
-  for (const char* name : {"pure", "GF-S", "GF-F", "LF-S"}) {
-    Method me{name, nullptr, "", 0.0};
+  for (const PressureMethodName& method : pressure_methods()) {
+    Method me{method.key, nullptr, "", 0.0};
     CaseSpec cm = c;
-    cm.smoothing.method = name;
+    cm.smoothing.method = method.method;
     try {
       add_pressure_transfer(cm, m, base, log);
       me.pressure = std::move(base.pressure);
     } catch (const std::exception& e) {
       me.failure = e.what();
-      log.warning(stage, std::string(name) + " cannot be set up: " + e.what());
+      log.warning(stage, std::string(method.key) + " cannot be set up: " + e.what());
     }
     methods.push_back(std::move(me));
   }
@@ -106,7 +106,7 @@ int run_transfer(const CaseSpec& c, const std::string& toml_text, const RunOptio
         auto& out = rows[static_cast<std::size_t>(t.index)];
         for (std::size_t k = 0; k < methods.size(); ++k) {
           if (!methods[k].pressure) continue;
-          const PressureTransferResult r = methods[k].pressure->apply(p);
+          const PressureMappingResult r = methods[k].pressure->apply(p);
           worst[static_cast<std::size_t>(t.index)][k] = r.work_mismatch.maxCoeff();
           for (int fld = 0; fld < nm + nh; ++fld) {
             const bool rad = fld < nm;

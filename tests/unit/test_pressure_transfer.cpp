@@ -1,6 +1,7 @@
-// Energy-constrained pressure transfer (transfer/PressureTransfer.hpp): exactness for quadratic
-// fields, the virtual-work equality of GF-S (round-off) and LF-S (shrinking with lambda), the
-// hydrostatic force on the box, one factorisation for many complex fields, and bad input.
+// Energy-constrained pressure transfer (transfer/PressureMapping.hpp and its four methods):
+// exactness for quadratic fields, the virtual-work equality of GF-S (round-off) and LF-S
+// (shrinking with lambda), the hydrostatic force on the box, one factorisation for many complex
+// fields, one class per method from the factory, and bad input.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -12,8 +13,12 @@
 #include "core/Error.hpp"
 #include "core/generators/BoxGenerator.hpp"
 #include "core/generators/HemisphereGenerator.hpp"
+#include "transfer/GffMapping.hpp"
+#include "transfer/GfsMapping.hpp"
+#include "transfer/LfsMapping.hpp"
 #include "transfer/PlanePatch.hpp"
-#include "transfer/PressureTransfer.hpp"
+#include "transfer/PressureMapping.hpp"
+#include "transfer/PureSmoothingMapping.hpp"
 
 namespace flexwave {
 namespace {
@@ -89,13 +94,12 @@ struct Plate {
   SurfaceMesh fluid = plate_mesh(40, 24, false);     // 960 panels, 0.25 m
   SurfaceMesh structure = plate_mesh(20, 12, true);  // 480 triangles
   ParametricDomain domain = plate_domain();
-  PressureTransfer make(PressureMethod method, double lambda = 1e4) const {
-    PressureTransferOptions o;
-    o.method = method;
+  std::unique_ptr<PressureMapping> make(PressureMethod method, double lambda = 1e4) const {
+    PressureMappingOptions o;
     o.lambda = lambda;
-    return PressureTransfer(SmoothingMesh(domain, {{10, 6}}),  // 4 panels per macroelement
-                            fluid_panels(fluid, plate_translations(centroids(fluid))),
-                            {structure, {}, plate_translations(structure.nodes)}, o);
+    return make_pressure_mapping(method, SmoothingMesh(domain, {{10, 6}}),  // 4 panels per macro
+                                 fluid_panels(fluid, plate_translations(centroids(fluid))),
+                                 {structure, {}, plate_translations(structure.nodes)}, o);
   }
 };
 
@@ -116,8 +120,8 @@ TEST(PressureTransfer, QuadraticFieldOnThePlate) {
   const double total = 650;
   for (PressureMethod m :
        {PressureMethod::pure, PressureMethod::gf_s, PressureMethod::gf_f, PressureMethod::lf_s}) {
-    const PressureTransfer tr = plate.make(m);
-    const PressureTransferResult r = tr.apply(p);
+    const std::unique_ptr<PressureMapping> tr = plate.make(m);
+    const PressureMappingResult r = tr->apply(p);
     const double err =
         (r.node_pressure.col(0).real() - exact).cwiseAbs().maxCoeff() / exact.cwiseAbs().maxCoeff();
     const double ferr = std::abs(r.total_force(0, 2).real() - total) / total;
@@ -144,8 +148,8 @@ TEST(PressureTransfer, QuadraticFieldOnThePlate) {
       EXPECT_LT(r.work_mismatch(0), 1e-4);
     }
     if (m == PressureMethod::gf_s) {
-      EXPECT_EQ(tr.summary().constrained_modes, plate_modes);
-      EXPECT_EQ(tr.summary().constraint_rank, plate_modes);
+      EXPECT_EQ(tr->summary().constrained_modes, plate_modes);
+      EXPECT_EQ(tr->summary().constraint_rank, plate_modes);
       EXPECT_LT(r.work_mismatch(0), 1e-12);
     }
   }
@@ -163,16 +167,16 @@ Eigen::VectorXd wavy(const Eigen::MatrixX3d& x) {
 TEST(PressureTransfer, VirtualWorkGfsExactLfsShrinksWithLambda) {
   const Plate plate;
   const Eigen::MatrixXcd p = wavy(centroids(plate.fluid)).cast<std::complex<double>>();
-  const double pure = plate.make(PressureMethod::pure).apply(p).work_mismatch(0);
-  const double gfs = plate.make(PressureMethod::gf_s).apply(p).work_mismatch(0);
-  const double gff = plate.make(PressureMethod::gf_f).apply(p).work_mismatch(0);
+  const double pure = plate.make(PressureMethod::pure)->apply(p).work_mismatch(0);
+  const double gfs = plate.make(PressureMethod::gf_s)->apply(p).work_mismatch(0);
+  const double gff = plate.make(PressureMethod::gf_f)->apply(p).work_mismatch(0);
   std::printf("plate wavy field, work mismatch: pure %.2e, GF-S %.2e, GF-F %.2e\n", pure, gfs, gff);
   EXPECT_GT(pure, 1e-6);  // there is something to correct
   EXPECT_LT(gfs, 1e-12);
   double previous = pure;
   for (double lambda : {1e-2, 1.0, 1e2, 1e4, 1e6, 1e8}) {
-    const PressureTransfer tr = plate.make(PressureMethod::lf_s, lambda);
-    const PressureTransferResult r = tr.apply(p);
+    const std::unique_ptr<PressureMapping> tr = plate.make(PressureMethod::lf_s, lambda);
+    const PressureMappingResult r = tr->apply(p);
     const Eigen::VectorXd exact = wavy(plate.structure.nodes);
     const double err =
         (r.node_pressure.col(0).real() - exact).cwiseAbs().maxCoeff() / exact.cwiseAbs().maxCoeff();
@@ -192,7 +196,7 @@ TEST(PressureTransfer, VirtualWorkGfsExactLfsShrinksWithLambda) {
 // heave, pitch and roll on 1.25 m patches of the 10 m plate: its departure from a plane there is
 // about 1 % of its size): with every work equality kept, a large lambda makes the field take up
 // the patches' small midpoint-rule mismatch along those nearly dependent directions, a large
-// local distortion; patch_rank_tolerance drops them (PressureTransferOptions) and the field stays
+// local distortion; patch_rank_tolerance drops them (PressureMappingOptions) and the field stays
 // close to the exact one while the generalized forces stay within the panels' own error.
 TEST(PressureTransfer, NearlyDependentModesDroppedPerPatch) {
   const Plate plate;
@@ -210,22 +214,21 @@ TEST(PressureTransfer, NearlyDependentModesDroppedPerPatch) {
   int dropped[2] = {0, 0};
   const double tolerance[2] = {0.0, 3e-2};
   for (int k = 0; k < 2; ++k) {
-    PressureTransferOptions o;
-    o.method = PressureMethod::lf_s;
+    PressureMappingOptions o;
     o.lambda = 1e6;
     o.patch_rank_tolerance = tolerance[k];
-    const PressureTransfer tr(SmoothingMesh(plate.domain, {{10, 6}}),
-                              fluid_panels(plate.fluid, modes(centroids(plate.fluid))),
-                              {plate.structure, {}, modes(plate.structure.nodes)}, o);
-    const PressureTransferResult r = tr.apply(p);
+    const LfsMapping lfs(SmoothingMesh(plate.domain, {{10, 6}}),
+                         fluid_panels(plate.fluid, modes(centroids(plate.fluid))),
+                         {plate.structure, {}, modes(plate.structure.nodes)}, o);
+    const PressureMappingResult r = lfs.apply(p);
     error[k] =
         (r.node_pressure.col(0).real() - exact).cwiseAbs().maxCoeff() / exact.cwiseAbs().maxCoeff();
     force[k] = r.work_mismatch(0);
-    dropped[k] = tr.summary().energy_directions_dropped;
+    dropped[k] = lfs.summary().energy_directions_dropped;
     std::printf(
         "plate, 4 modes, LF-S lambda 1e6, rank tolerance %.0e: %d of %d directions dropped, max "
         "nodal error %.2e, work mismatch %.2e\n",
-        tolerance[k], dropped[k], 4 * tr.summary().energy_patches, error[k], force[k]);
+        tolerance[k], dropped[k], 4 * lfs.summary().energy_patches, error[k], force[k]);
   }
   EXPECT_EQ(dropped[0], 0);
   EXPECT_GT(dropped[1], 0);
@@ -244,13 +247,12 @@ TEST(PressureTransfer, HydrostaticForceOnTheBox) {
   const Eigen::MatrixXcd p = (-rho_g * c.col(2)).cast<std::complex<double>>();
   const double buoyancy = rho_g * g.length * g.beam * g.draft;
   for (PressureMethod m : {PressureMethod::pure, PressureMethod::gf_s, PressureMethod::lf_s}) {
-    PressureTransferOptions o;
-    o.method = m;
-    const PressureTransfer tr(
-        SmoothingMesh(box, grids_for_size(box, smoothing_size_for_ratio(box, 192, 4.0))),
+    PressureMappingOptions o;
+    const std::unique_ptr<PressureMapping> tr = make_pressure_mapping(
+        m, SmoothingMesh(box, grids_for_size(box, smoothing_size_for_ratio(box, 192, 4.0))),
         fluid_panels(fluid, rigid_translations(c)),
         {structure, {}, rigid_translations(structure.nodes)}, o);
-    const PressureTransferResult r = tr.apply(p);
+    const PressureMappingResult r = tr->apply(p);
     const double err = std::abs(r.total_force(0, 2).real() - buoyancy) / buoyancy;
     const double side = (std::abs(r.total_force(0, 0)) + std::abs(r.total_force(0, 1))) / buoyancy;
     const double ferr = std::abs(r.fluid_total_force(0, 2).real() - buoyancy) / buoyancy;
@@ -283,13 +285,12 @@ TEST(PressureTransfer, HydrostaticForceOnTheHemisphere) {
   const Eigen::MatrixXcd p = (-rho_g * c.col(2)).cast<std::complex<double>>();
   const double archimedes = rho_g * 2.0 / 3.0 * 3.14159265358979 * r * r * r;
   for (PressureMethod m : {PressureMethod::pure, PressureMethod::gf_s, PressureMethod::lf_s}) {
-    PressureTransferOptions o;
-    o.method = m;
-    const PressureTransfer tr(
-        SmoothingMesh(dom, grids_for_size(dom, smoothing_size_for_ratio(dom, 432, 4.0))),
+    PressureMappingOptions o;
+    const std::unique_ptr<PressureMapping> tr = make_pressure_mapping(
+        m, SmoothingMesh(dom, grids_for_size(dom, smoothing_size_for_ratio(dom, 432, 4.0))),
         fluid_panels(fluid, rigid_translations(c)),
         {structure, {}, rigid_translations(structure.nodes)}, o);
-    const PressureTransferResult res = tr.apply(p);
+    const PressureMappingResult res = tr->apply(p);
     const double fz = res.fluid_total_force(0, 2).real();
     const double err = std::abs(res.total_force(0, 2).real() - fz) / fz;
     const double side = (std::abs(res.total_force(0, 0)) + std::abs(res.total_force(0, 1))) / fz;
@@ -317,53 +318,78 @@ TEST(PressureTransfer, HydrostaticForceOnTheHemisphere) {
 
 TEST(PressureTransfer, OneFactorisationForManyComplexFields) {
   const Plate plate;
-  const PressureTransfer tr = plate.make(PressureMethod::gf_s);
+  const std::unique_ptr<PressureMapping> tr = plate.make(PressureMethod::gf_s);
   const Eigen::MatrixX3d c = centroids(plate.fluid);
   const Eigen::Index nf = 12;
   Eigen::MatrixXcd p(c.rows(), nf);
   for (Eigen::Index f = 0; f < nf; ++f)
     for (Eigen::Index q = 0; q < c.rows(); ++q)
       p(q, f) = {std::cos(0.3 * f * c(q, 0) + 0.1 * c(q, 1)), std::sin(0.2 * f * c(q, 1))};
-  const PressureTransferResult all = tr.apply(p);
-  EXPECT_EQ(tr.summary().factorisations, 1);
+  const PressureMappingResult all = tr->apply(p);
+  EXPECT_EQ(tr->summary().factorisations, 1);
   double diff = 0;
   for (Eigen::Index f = 0; f < nf; ++f) {
-    const PressureTransferResult one = tr.apply(p.col(f));
+    const PressureMappingResult one = tr->apply(p.col(f));
     diff =
         std::max(diff, (one.nodal_forces.col(0) - all.nodal_forces.col(f)).cwiseAbs().maxCoeff());
     // Real and imaginary parts are transferred independently.
-    const PressureTransferResult re = tr.apply(p.col(f).real().cast<std::complex<double>>());
+    const PressureMappingResult re = tr->apply(p.col(f).real().cast<std::complex<double>>());
     diff = std::max(
         diff,
         (re.node_pressure.col(0).real() - all.node_pressure.col(f).real()).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(diff, 1e-10 * all.nodal_forces.cwiseAbs().maxCoeff());
   EXPECT_LT(all.work_mismatch.maxCoeff(), 1e-12);
-  std::printf("%s\n", tr.summary().text().c_str());
+  std::printf("%s\n", tr->summary().text().c_str());
+}
+
+// make_pressure_mapping gives each method of the name table its own class, named as the table
+// says; the case-file names are read exactly (case-sensitive) and nothing else is a method.
+TEST(PressureTransfer, OneClassPerMethodFromTheFactory) {
+  const Plate plate;
+  ASSERT_EQ(pressure_methods().size(), 4u);
+  for (const PressureMethodName& n : pressure_methods()) {
+    const std::unique_ptr<PressureMapping> tr = plate.make(n.method);
+    EXPECT_EQ(tr->method(), n.method);
+    EXPECT_STREQ(tr->name(), n.label);
+    EXPECT_EQ(tr->summary().text().rfind(std::string(n.label) + ": ", 0), 0u);
+    EXPECT_EQ(pressure_method_named(n.key), n.method);
+    EXPECT_STREQ(case_name(n.method), n.key);
+    const PressureMapping* p = tr.get();
+    const bool right_class =
+        n.method == PressureMethod::pure   ? dynamic_cast<const PureSmoothingMapping*>(p) != nullptr
+        : n.method == PressureMethod::gf_s ? dynamic_cast<const GfsMapping*>(p) != nullptr
+        : n.method == PressureMethod::gf_f ? dynamic_cast<const GffMapping*>(p) != nullptr
+                                           : dynamic_cast<const LfsMapping*>(p) != nullptr;
+    EXPECT_TRUE(right_class) << n.key;
+  }
+  EXPECT_STREQ(to_string(PressureMethod::pure), "pure smoothing");
+  EXPECT_FALSE(pressure_method_named("lf-s"));
+  EXPECT_FALSE(pressure_method_named("nearest"));
 }
 
 TEST(PressureTransfer, BadInputIsAnInputError) {
   const Plate plate;
-  PressureTransferOptions o;
+  PressureMappingOptions o;
   o.lambda = 0;
   EXPECT_THROW(o.validate(), InputError);
   o = {};
   FluidPanels f = fluid_panels(plate.fluid, plate_translations(centroids(plate.fluid)));
   f.areas(3) = 0;
-  EXPECT_THROW(PressureTransfer(SmoothingMesh(plate.domain, {{10, 6}}), f,
-                                {plate.structure, {}, plate_translations(plate.structure.nodes)}),
-               InputError);
-  // Structural modes of the wrong size.
   EXPECT_THROW(
-      PressureTransfer(SmoothingMesh(plate.domain, {{10, 6}}),
-                       fluid_panels(plate.fluid, plate_translations(centroids(plate.fluid))),
-                       {plate.structure, {}, Eigen::MatrixXd::Zero(3, plate_modes)}),
+      PureSmoothingMapping(SmoothingMesh(plate.domain, {{10, 6}}), f,
+                           {plate.structure, {}, plate_translations(plate.structure.nodes)}),
       InputError);
-  const PressureTransfer tr = plate.make(PressureMethod::lf_s);
-  EXPECT_THROW(tr.apply(Eigen::MatrixXcd::Zero(5, 1)), InputError);
+  // Structural modes of the wrong size.
+  EXPECT_THROW(GfsMapping(SmoothingMesh(plate.domain, {{10, 6}}),
+                          fluid_panels(plate.fluid, plate_translations(centroids(plate.fluid))),
+                          {plate.structure, {}, Eigen::MatrixXd::Zero(3, plate_modes)}),
+               InputError);
+  const std::unique_ptr<PressureMapping> tr = plate.make(PressureMethod::lf_s);
+  EXPECT_THROW(tr->apply(Eigen::MatrixXcd::Zero(5, 1)), InputError);
   Eigen::MatrixXcd nan = Eigen::MatrixXcd::Zero(plate.fluid.element_count(), 1);
   nan(0, 0) = std::nan("");
-  EXPECT_THROW(tr.apply(nan), InputError);
+  EXPECT_THROW(tr->apply(nan), InputError);
 }
 
 }  // namespace

@@ -60,12 +60,13 @@ CurvedResult check_case(const std::string& name, const std::vector<double>& peri
   const int nh = static_cast<int>(headings.size());
 
   CurvedResult res;
-  std::unique_ptr<PressureTransfer> transfers[4];
+  std::unique_ptr<PressureMapping> transfers[4];
   MethodErrors* errors[4] = {&res.pure, &res.gf_s, &res.gf_f, &res.lf_s};
-  const char* names[4] = {"pure", "GF-S", "GF-F", "LF-S"};
+  const PressureMethod methods[4] = {PressureMethod::pure, PressureMethod::gf_s,
+                                     PressureMethod::gf_f, PressureMethod::lf_s};
   for (int k = 0; k < 4; ++k) {
     CaseSpec cm = c;
-    cm.smoothing.method = names[k];
+    cm.smoothing.method = methods[k];
     add_pressure_transfer(cm, m, base, log);
     transfers[k] = std::move(base.pressure);
   }
@@ -78,7 +79,7 @@ CurvedResult check_case(const std::string& name, const std::vector<double>& peri
     p.rightCols(nh) = iwr * (f.incident_potential + f.scattered_potential);
     Eigen::MatrixXcd p_pure;
     for (int k = 0; k < 4; ++k) {
-      const PressureTransferResult r = transfers[k]->apply(p);
+      const PressureMappingResult r = transfers[k]->apply(p);
       Eigen::MatrixXcd ff = r.fluid_forces, fs = r.structure_forces;
       for (int i = 3; i < nm && i < 6; ++i) {
         ff.row(i) /= half;

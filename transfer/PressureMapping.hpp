@@ -1,41 +1,49 @@
-// Energy-constrained pressure transfer from the fluid panels to the structural mesh (Huang 2004,
-// section 3.4; docs/FORMULATION.md 4). The panel pressures (data at the panel centroids, located on
-// the parametric domain) are smoothed by SEA with one of
-//   pure  : Phi_SEA only (section 3.3),
-//   gf_s  : Phi_SEA + one Lagrange multiplier per mode, structural virtual work = fluid generalized
-//           force exactly (3.9, 3.16-3.18), solved by the Schur complement of the KKT system,
-//   gf_f  : the same constraint integrated over the fluid panels (3.10, 3.13, 3.19),
-//   lf_s  : Phi_SEA + lambda sum_e sum_i gamma_i (W^e_si - F^e_fi)^2 over the energy patches
-//           (3.11-3.15, 3.21-3.23; the patches and gamma: EnergyPatchKind, GammaScale), K stays
-//           sparse and SPD.
+// Pressure mapping from the fluid panels to the structural mesh (Huang 2004, section 3.4;
+// docs/FORMULATION.md 4): an object that builds its operator once per mesh pair and applies it to
+// any number of panel pressure fields (every real and imaginary part of every radiation and
+// diffraction field of every frequency is one more right-hand side). One class per method, all on
+// the shared SEA smoothing system of SmoothedPressureMapping:
+//   pure : Phi_SEA only (section 3.3)                                       PureSmoothingMapping
+//   GF-S : Phi_SEA + one Lagrange multiplier per mode, structural virtual work = fluid generalized
+//          force exactly (3.9, 3.16-3.18), by the Schur complement of the KKT system  GfsMapping
+//   GF-F : the same constraint integrated over the fluid panels (3.10, 3.13, 3.19)     GffMapping
+//   LF-S : Phi_SEA + lambda sum_e sum_i gamma_i (W^e_si - F^e_fi)^2 over the energy patches
+//          (3.11-3.15, 3.21-3.23; the patches and gamma: EnergyPatchKind, GammaScale), K stays
+//          sparse and SPD                                                           LfsMapping
 // The smoothed field is evaluated at the structural nodes and at the structural Gauss points; the
 // consistent nodal forces and the structural generalized forces use the Gauss-point values, the
-// same ones the constraint H uses (FORMULATION.md 4, [R] item 4), so for gf_s the energy equality
-// holds for the loads actually applied.
-// Everything that does not depend on the pressures (location, K, its CHOLMOD factor, H, K^-1 H^T
-// and the Schur complement) is built once per mesh pair and method; every field (real and
-// imaginary part of each radiation and diffraction field, every frequency) is one more right-hand
-// side.
+// same ones the constraint H uses (FORMULATION.md 4, [R] item 4), so for GF-S the energy equality
+// holds for the loads actually applied. The maps are conservative in preCICE's sense: they move
+// loads, and GF-S keeps every mode's work exactly, LF-S within its penalty.
 //
 // Sign conventions: element normals of both meshes point out of the structure into the fluid
 // (SurfaceMesh's generators); n = -normal is the normal into the structure of FORMULATION.md 4. The
 // nodal forces are the force of the fluid on the structure, f = int N p n dGamma; the generalized
 // forces are F_i = int psi_i . n p dGamma on either mesh.
+//
+// To add a method: its enumerator and its case-file name in src/core/PressureMethod.{hpp,cpp}
+// (the case reader, `print-defaults` and `flexwave transfer` take the list from there); its class
+// in transfer/<Name>Mapping.{hpp,cpp}, derived from SmoothedPressureMapping (which locates the
+// points, builds the loads and applies; the class adds its terms to K or its right-hand side and
+// factorises) or, for a map that does not smooth, from PressureMapping itself; one line in
+// make_pressure_mapping (transfer/PressureMapping.cpp); its options, if any, in
+// PressureMappingOptions (and their case keys in io/CaseReader.cpp and src/core/CaseSpec.hpp), its
+// summary fields in PressureMappingSummary; a test in tests/unit/test_pressure_transfer.cpp; the
+// method's line in docs/CASE_FORMAT.md. Nothing in src/pipeline changes.
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/SurfaceMesh.hpp"
+#include "core/PressureMethod.hpp"
+#include "transfer/FluidPanels.hpp"
+#include "transfer/SmoothingMesh.hpp"
 #include "transfer/SmoothingSystem.hpp"
+#include "transfer/StructuralSurface.hpp"
 
 namespace flexwave {
-
-enum class PressureMethod { pure, gf_s, gf_f, lf_s };
-const char* to_string(PressureMethod m);
 
 // LF-S energy patches.
 enum class EnergyPatchKind {
@@ -62,8 +70,8 @@ enum class GammaScale {
   normal_work,
 };
 
-struct PressureTransferOptions {
-  PressureMethod method = PressureMethod::lf_s;
+// The options of every method (each reads those that concern it).
+struct PressureMappingOptions {
   SmoothingOptions smoothing{1.0, 0.0, PenaltyWeights::area_fraction};  // seed: beta = 0, 4-to-1
   double lambda = 1e4;  // LF-S penalty (dimensionless), > 0
   // Cap of the LF-S mode scaling (3.12b), relative to the gamma of the mode with the largest
@@ -82,7 +90,7 @@ struct PressureTransferOptions {
   int patch_elements = 16;
   // LF-S: per energy patch, combinations of the modes whose normal displacement over the patch
   // has an RMS below this fraction of the strongest combination's (after the gamma scaling) get
-  // no equality (see PressureTransfer.cpp). 0 keeps every one (the seed's LF-S). [0, 1). On the
+  // no equality (see LfsMapping.cpp). 0 keeps every one (the seed's LF-S). [0, 1). On the
   // barge, 3e-2 with 200-element patches keeps the structural field within 4-7 % RMS of the
   // smooth one (0 and the case's patches: 97 %) at a fluid-vs-structural path difference of
   // 0.78 % (0.20 %) at T = 5 and 8 s, but 3.3 % (0.99 %) over the full run (mode 10 in beam seas):
@@ -97,31 +105,7 @@ struct PressureTransferOptions {
   void validate() const;
 };
 
-// The fluid side: one row per panel.
-struct FluidPanels {
-  Eigen::MatrixX3d centroids;    // m
-  Eigen::VectorXd areas;         // m^2
-  Eigen::MatrixX3d normals;      // unit, out of the structure
-  Eigen::MatrixXd normal_modes;  // n_panels x n_modes: phi_i . n at the centroid (n into the body)
-  // Corners, n_panels x 12 (x y z of up to four corners; a triangle repeats its third). Empty:
-  // each panel is taken whole at its centroid by the LF-S structural-element patches.
-  Eigen::MatrixXd corners;
-};
-// From a panel mesh and the transferred modes at its centroids, (3 n_panels) x n_modes with row
-// 3 c + k = component k at centroid c (the first rows of transfer_mode_shapes' result).
-FluidPanels fluid_panels(const SurfaceMesh& fluid, const Eigen::MatrixXd& centroid_modes);
-
-// The structural side: the wetted elements of mesh (empty = all) and the nodal translations of the
-// modes, (3 n_nodes) x n_modes with row 3 m + k (translations_of(ModalResult::shapes)).
-struct StructuralSurface {
-  SurfaceMesh mesh;
-  std::vector<int> wetted_elements;
-  Eigen::MatrixXd modes;
-};
-// Rows 6 m + k, k < 3, of a 6-dof-per-node mode matrix.
-Eigen::MatrixXd translations_of(const Eigen::MatrixXd& shapes_6dof);
-
-struct PressureTransferSummary {
+struct PressureMappingSummary {
   PressureMethod method = PressureMethod::lf_s;
   SmoothingSummary smoothing;
   int panels = 0, structural_nodes = 0, gauss_points = 0, modes = 0;
@@ -136,7 +120,7 @@ struct PressureTransferSummary {
   std::string text() const;
 };
 
-struct PressureTransferResult {
+struct PressureMappingResult {
   Eigen::MatrixXcd node_pressure;       // n_nodes x n_fields (0 at nodes of no wetted element)
   Eigen::MatrixXcd nodal_forces;        // (3 n_nodes) x n_fields, row 3 m + k, N
   Eigen::MatrixXcd structure_forces;    // n_modes x n_fields, psi_i^T nodal_forces
@@ -147,36 +131,34 @@ struct PressureTransferResult {
   Eigen::VectorXd work_mismatch;
 };
 
-class PressureTransfer {
+class PressureMapping {
  public:
-  PressureTransfer(SmoothingMesh mesh, FluidPanels fluid, StructuralSurface structure,
-                   const PressureTransferOptions& options = {});
+  virtual ~PressureMapping() = default;
+  PressureMapping(const PressureMapping&) = delete;
+  PressureMapping& operator=(const PressureMapping&) = delete;
 
-  // pressures: n_panels x n_fields (Pa, complex amplitudes).
-  PressureTransferResult apply(const Eigen::MatrixXcd& pressures) const;
-  // The smoothed field's full dofs for real data (n_panels x m).
-  Eigen::MatrixXd smooth(const Eigen::MatrixXd& pressures) const;
+  // pressures: n_panels x n_fields (Pa, complex amplitudes). InputError for the wrong number of
+  // rows or a value that is not finite.
+  virtual PressureMappingResult apply(const Eigen::MatrixXcd& pressures) const = 0;
+  virtual const PressureMappingSummary& summary() const = 0;
+  PressureMethod method() const { return summary().method; }
+  const char* name() const { return to_string(method()); }
 
-  const PressureTransferSummary& summary() const { return summary_; }
-  const SmoothingSystem& system() const { return *system_; }
-  // Structural generalized forces per unit dof: W = constraint_matrix() d (n_modes x n_dofs).
-  const Eigen::MatrixXd& constraint_matrix() const { return h_struct_; }
-
- private:
-  FluidPanels fluid_;
-  StructuralSurface structure_;
-  PressureTransferOptions options_;
-  std::unique_ptr<SmoothingSystem> system_;
-  Eigen::SparseMatrix<double> node_eval_;  // n_nodes x n_dofs
-  Eigen::SparseMatrix<double> load_;       // (3 n_nodes) x n_dofs: consistent loads per dof
-  Eigen::MatrixXd h_struct_;               // n_modes x n_dofs
-  Eigen::MatrixXd fluid_weights_;          // n_modes x n_panels: z_ic A_c
-  // LF-S: right-hand side operator lambda H^T C Q (n_dofs x n_panels).
-  Eigen::SparseMatrix<double> lfs_rhs_;
-  // GF: kept constraint rows, H (k x n_dofs), Y = K^-1 H^T, and the Schur complement's inverse.
-  std::vector<int> kept_;
-  Eigen::MatrixXd h_, y_, schur_pinv_;
-  PressureTransferSummary summary_;
+ protected:
+  PressureMapping() = default;
 };
+
+// The mapping of `method` for these meshes (the one place that maps a method to its class).
+// InputError for bad options or inconsistent sides, for a point off the parametric domain and for
+// a smoothing system that the data leave singular; NumericalError if a factorisation fails.
+std::unique_ptr<PressureMapping> make_pressure_mapping(PressureMethod method, SmoothingMesh mesh,
+                                                       FluidPanels fluid,
+                                                       StructuralSurface structure,
+                                                       const PressureMappingOptions& options = {});
+
+// The part of a result that follows from the nodal forces, the generalized forces and the panel
+// pressures (pressures: n_panels x n_fields): total_force, fluid_total_force and work_mismatch.
+void complete_result(PressureMappingResult& r, const Eigen::MatrixXcd& pressures,
+                     const FluidPanels& fluid);
 
 }  // namespace flexwave
