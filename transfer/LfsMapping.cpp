@@ -95,10 +95,11 @@ std::vector<Eigen::MatrixXd> patch_bases(const EnergyPatches& ep, const std::vec
   return basis;
 }
 
-// The nonzero entries of b^T v as rows patch * n_modes + k of column `col`.
+// The nonzero entries of b^T (scale v) as rows patch * n_modes + k of column `col` (the scale
+// is applied to the product, as Eigen folds a scalar factor of a product's operand).
 void add_rotated(std::vector<Eigen::Triplet<double>>& t, const Eigen::MatrixXd& b,
-                 const Eigen::VectorXd& v, int patch, int modes, int col) {
-  const Eigen::VectorXd c = b.transpose() * v;
+                 const Eigen::VectorXd& v, double scale, int patch, int modes, int col) {
+  const Eigen::VectorXd c = b.transpose() * (scale * v);
   for (int k = 0; k < c.size(); ++k)
     if (c(k) != 0) t.emplace_back(patch * modes + k, col, c(k));
 }
@@ -143,11 +144,11 @@ Eigen::SparseMatrix<double> LfsMapping::penalty() {
   std::vector<Eigen::Triplet<double>> tp, tq;
   for (int g = 0; g < ng; ++g) {
     const int e = ep.gauss_patch[static_cast<std::size_t>(g)];
-    add_rotated(tp, basis[static_cast<std::size_t>(e)], scaled.row(g).transpose(), e, nm, g);
+    add_rotated(tp, basis[static_cast<std::size_t>(e)], scaled.row(g).transpose(), 1.0, e, nm, g);
   }
   for (const PanelShare& p : ep.panel_shares)
     add_rotated(tq, basis[static_cast<std::size_t>(p.patch)],
-                p.fraction * sg.cwiseProduct(fluid_weights().col(p.panel)), p.patch, nm, p.panel);
+                sg.cwiseProduct(fluid_weights().col(p.panel)), p.fraction, p.patch, nm, p.panel);
   Eigen::SparseMatrix<double> pm(ne * nm, ng), q(ne * nm, np);
   pm.setFromTriplets(tp.begin(), tp.end());
   q.setFromTriplets(tq.begin(), tq.end());
