@@ -21,15 +21,18 @@
 // nodal forces are the force of the fluid on the structure, f = int N p n dGamma; the generalized
 // forces are F_i = int psi_i . n p dGamma on either mesh.
 //
-// To add a method: its enumerator and its case-file name in src/core/PressureMethod.{hpp,cpp}
-// (the case reader, `print-defaults` and `flexwave transfer` take the list from there); its class
-// in transfer/<Name>Mapping.{hpp,cpp}, derived from SmoothedPressureMapping (which locates the
-// points, builds the loads and applies; the class adds its terms to K or its right-hand side and
-// factorises) or, for a map that does not smooth, from PressureMapping itself; one line in
-// make_pressure_mapping (transfer/PressureMapping.cpp); its options, if any, in
-// PressureMappingOptions (and their case keys in io/CaseReader.cpp and src/core/CaseSpec.hpp), its
-// summary fields in PressureMappingSummary; a test in tests/unit/test_pressure_transfer.cpp; the
-// method's line in docs/CASE_FORMAT.md. Nothing in src/pipeline changes.
+// To add a method: its enumerator and its names (case file, reports) in
+// src/core/PressureMethod.{hpp,cpp}, from which the case reader's allowed values and the methods
+// that `flexwave transfer` compares come; its class in transfer/<Name>Mapping.{hpp,cpp}, derived
+// from SmoothedPressureMapping (which locates the points, builds the loads, solves and applies:
+// the class adds its terms to K or to the right-hand side, factorises and gives dofs()) or, for a
+// map that does not smooth, from PressureMapping itself (complete_result finishes its result);
+// its case in make_pressure_mapping (transfer/PressureMapping.cpp); a test in
+// tests/unit/test_pressure_transfer.cpp; its name in the `[smoothing] method` row of
+// docs/CASE_FORMAT.md and in the `print-defaults` comment (src/pipeline/CheckCommand.cpp). Options
+// of its own go into PressureMappingOptions (with validate()) and, if a case sets them, into
+// src/core/CaseSpec.hpp, io/CaseReader.cpp and src/pipeline/TransferSetup.cpp; summary fields
+// into PressureMappingSummary (and text()). Nothing else in src/pipeline changes.
 #pragma once
 
 #include <Eigen/Core>
