@@ -12,7 +12,7 @@
 
 namespace flexwave {
 
-enum class PressureMethod { pure, gf_s, gf_f, lf_s };
+enum class PressureMethod { pure, gf_s, gf_f, lf_s, nearest };
 
 struct PressureMethodName {
   PressureMethod method;
