@@ -8,7 +8,6 @@
 #include "transfer/GffMapping.hpp"
 #include "transfer/GfsMapping.hpp"
 #include "transfer/LfsMapping.hpp"
-#include "transfer/NearestPanelMapping.hpp"
 #include "transfer/PureSmoothingMapping.hpp"
 
 namespace flexwave {
@@ -83,8 +82,6 @@ std::unique_ptr<PressureMapping> make_pressure_mapping(PressureMethod method, Sm
     case PressureMethod::lf_s:
       return std::make_unique<LfsMapping>(std::move(mesh), std::move(fluid), std::move(structure),
                                           options);
-    case PressureMethod::nearest:
-      return std::make_unique<NearestPanelMapping>(std::move(fluid), std::move(structure), options);
   }
   throw std::logic_error("make_pressure_mapping: a PressureMethod without a class");
 }

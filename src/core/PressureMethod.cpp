@@ -7,12 +7,11 @@ namespace flexwave {
 
 namespace {
 
-constexpr std::array<PressureMethodName, 5> kMethods{{
+constexpr std::array<PressureMethodName, 4> kMethods{{
     {PressureMethod::pure, "pure", "pure smoothing"},
     {PressureMethod::gf_s, "GF-S", "GF-S"},
     {PressureMethod::gf_f, "GF-F", "GF-F"},
     {PressureMethod::lf_s, "LF-S", "LF-S"},
-    {PressureMethod::nearest, "nearest", "nearest panel"},
 }};
 
 const PressureMethodName& entry(PressureMethod m) {

@@ -12,7 +12,7 @@
 
 namespace flexwave {
 
-enum class PressureMethod { pure, gf_s, gf_f, lf_s, nearest };
+enum class PressureMethod { pure, gf_s, gf_f, lf_s };
 
 struct PressureMethodName {
   PressureMethod method;

@@ -719,7 +719,7 @@ headings = [0.0, 30.0, 45.0, 90.0]   # deg, 0 = towards +x, counter-clockwise
 # draft = 0.0                 # m, structures from files: plane, wigley, cylinder (default radius)
 
 [smoothing]
-method = "LF-S"               # LF-S, GF-S, GF-F, pure, nearest
+method = "LF-S"               # LF-S, GF-S, GF-F, pure
 lambda = 1000.0               # LF-S penalty, >= 0
 displacement_alpha = 100.0
 displacement_beta = 1e-7

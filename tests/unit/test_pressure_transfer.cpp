@@ -16,7 +16,6 @@
 #include "transfer/GffMapping.hpp"
 #include "transfer/GfsMapping.hpp"
 #include "transfer/LfsMapping.hpp"
-#include "transfer/NearestPanelMapping.hpp"
 #include "transfer/PlanePatch.hpp"
 #include "transfer/PressureMapping.hpp"
 #include "transfer/PureSmoothingMapping.hpp"
@@ -348,7 +347,7 @@ TEST(PressureTransfer, OneFactorisationForManyComplexFields) {
 // says; the case-file names are read exactly (case-sensitive) and nothing else is a method.
 TEST(PressureTransfer, OneClassPerMethodFromTheFactory) {
   const Plate plate;
-  ASSERT_EQ(pressure_methods().size(), 5u);
+  ASSERT_EQ(pressure_methods().size(), 4u);
   for (const PressureMethodName& n : pressure_methods()) {
     const std::unique_ptr<PressureMapping> tr = plate.make(n.method);
     EXPECT_EQ(tr->method(), n.method);
@@ -361,38 +360,12 @@ TEST(PressureTransfer, OneClassPerMethodFromTheFactory) {
         n.method == PressureMethod::pure   ? dynamic_cast<const PureSmoothingMapping*>(p) != nullptr
         : n.method == PressureMethod::gf_s ? dynamic_cast<const GfsMapping*>(p) != nullptr
         : n.method == PressureMethod::gf_f ? dynamic_cast<const GffMapping*>(p) != nullptr
-        : n.method == PressureMethod::lf_s ? dynamic_cast<const LfsMapping*>(p) != nullptr
-                                           : dynamic_cast<const NearestPanelMapping*>(p) != nullptr;
+                                           : dynamic_cast<const LfsMapping*>(p) != nullptr;
     EXPECT_TRUE(right_class) << n.key;
   }
   EXPECT_STREQ(to_string(PressureMethod::pure), "pure smoothing");
   EXPECT_FALSE(pressure_method_named("lf-s"));
-  EXPECT_FALSE(pressure_method_named("lumped"));
-}
-
-// The nearest-panel map on the plate: a constant field is carried exactly (nodal values, total
-// force 60 p, heave work), a linear one with the panels' half-width error at the nodes (0.125 m x
-// slope 2 of quadratic()'s linear part, up to 0.25 x 3 along v) and no better.
-TEST(PressureTransfer, NearestPanelIsPiecewiseConstant) {
-  const Plate plate;
-  const std::unique_ptr<PressureMapping> tr = plate.make(PressureMethod::nearest);
-  const Eigen::MatrixXcd c = Eigen::MatrixXcd::Constant(plate.fluid.element_count(), 1, 2.0);
-  const PressureMappingResult r = tr->apply(c);
-  EXPECT_LT((r.node_pressure.array() - 2.0).abs().maxCoeff(), 1e-14);
-  EXPECT_NEAR(r.total_force(0, 2).real(), 120.0, 1e-11);
-  EXPECT_LT(r.work_mismatch(0), 1e-14);
-  EXPECT_EQ(tr->summary().factorisations, 0);
-  Eigen::MatrixXcd lin(plate.fluid.element_count(), 1);
-  const Eigen::MatrixX3d x = centroids(plate.fluid);
-  for (Eigen::Index q = 0; q < x.rows(); ++q) lin(q, 0) = 1 + 2 * x(q, 0) + 3 * x(q, 1);
-  const PressureMappingResult l = tr->apply(lin);
-  double worst = 0;
-  for (int m = 0; m < plate.structure.node_count(); ++m)
-    worst = std::max(
-        worst, std::abs(l.node_pressure(m, 0).real() -
-                        (1 + 2 * plate.structure.nodes(m, 0) + 3 * plate.structure.nodes(m, 1))));
-  EXPECT_GT(worst, 0.1);
-  EXPECT_LE(worst, 2 * 0.125 + 3 * 0.125 + 1e-12);
+  EXPECT_FALSE(pressure_method_named("nearest"));
 }
 
 TEST(PressureTransfer, BadInputIsAnInputError) {
