@@ -105,7 +105,8 @@ CurvedResult check_case(const std::string& name, const std::vector<double>& peri
     std::printf(
         "%s, %s: generalized forces worst %.3f %%, nodal pressures off pure smoothing by "
         "up to %.1f %%\n",
-        name.c_str(), names[k], 100 * errors[k]->worst, 100 * errors[k]->pressure_departure);
+        name.c_str(), case_name(methods[k]), 100 * errors[k]->worst,
+        100 * errors[k]->pressure_departure);
   return res;
 }
 
