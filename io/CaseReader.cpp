@@ -309,7 +309,7 @@ void read_patches(Reader& top, CaseSpec& c) {
 void read_smoothing(Reader& top, CaseSpec& c) {
   Reader r = sub(top, top.table("smoothing", false), "smoothing", c.file);
   SmoothingSpec& s = c.smoothing;
-  s.method = r.string("method");
+  s.method = *pressure_method_named(r.string("method"));
   s.lambda = r.number("lambda");
   s.displacement_alpha = r.number("displacement_alpha");
   s.displacement_beta = r.number("displacement_beta");

@@ -7,6 +7,7 @@
 
 #include "core/Error.hpp"
 
+#include "core/PressureMethod.hpp"
 #include "io/GeneratorParameters.hpp"
 
 namespace flexwave {
@@ -249,7 +250,8 @@ void add_patches(std::vector<KeyDecl>& v) {
 
 void add_smoothing(std::vector<KeyDecl>& v) {
   const std::string s = "smoothing";
-  v.push_back(choice(s, "method", std::string("LF-S"), {"LF-S", "GF-S", "GF-F", "pure"},
+  v.push_back(choice(s, "method", std::string(case_name(PressureMethod::lf_s)),
+                     pressure_method_keys(),
                      "the pressure transfer to the structure: local energy penalty (LF-S), "
                      "global exact energy (GF-S), global fluid-fluid (GF-F), pure smoothing"));
   v.push_back(number(s, "lambda", "", 1000.0, kPositive,
