@@ -76,7 +76,10 @@ enum class GammaScale {
 // The options of every method (each reads those that concern it).
 struct PressureMappingOptions {
   SmoothingOptions smoothing{1.0, 0.0, PenaltyWeights::area_fraction};  // seed: beta = 0, 4-to-1
-  double lambda = 1e4;  // LF-S penalty (dimensionless), > 0
+  // LF-S penalty (dimensionless), > 0. The case's default ([smoothing] lambda, io/CaseSchema.cpp):
+  // before the case schema, this default was 1e4 while the case reader's was 1e3; every case ran
+  // with 1e3, so 1e3 was kept (tests/unit/test_case_schema.cpp holds the two equal).
+  double lambda = 1e3;
   // Cap of the LF-S mode scaling (3.12b), relative to the gamma of the mode with the largest
   // generalized force: gamma_i <= gamma_max / Fbar_max^2. > 0.
   double gamma_max = 1e4;

@@ -11,6 +11,7 @@
 #include "io/CaseReader.hpp"
 #include "io/CaseSchema.hpp"
 #include "solver/fluid/PanelSolver.hpp"
+#include "transfer/PressureMapping.hpp"
 #include "support/TestSupport.hpp"
 
 namespace flexwave {
@@ -116,6 +117,10 @@ TEST(CaseSchema, CodeDefaultsAreTheSchemaDefaults) {
   EXPECT_EQ(c.render.width, std::get<int>(case_key("render", "width").default_value));
   EXPECT_EQ(c.render.height, std::get<int>(case_key("render", "height").default_value));
   EXPECT_EQ(c.fluid_lid, std::get<bool>(case_key("fluid", "lid").default_value));
+  const PressureMappingOptions m;
+  EXPECT_EQ(m.lambda, default_number("smoothing", "lambda"));
+  EXPECT_EQ(m.smoothing.alpha, default_number("smoothing", "pressure_alpha"));
+  EXPECT_EQ(m.smoothing.beta, default_number("smoothing", "pressure_beta"));
   const PanelOptions p;
   EXPECT_EQ(p.water_density, default_number("environment", "water_density"));
   EXPECT_EQ(p.gravity, default_number("environment", "gravity"));

@@ -248,6 +248,7 @@ TEST(PressureTransfer, HydrostaticForceOnTheBox) {
   const double buoyancy = rho_g * g.length * g.beam * g.draft;
   for (PressureMethod m : {PressureMethod::pure, PressureMethod::gf_s, PressureMethod::lf_s}) {
     PressureMappingOptions o;
+    o.lambda = 1e4;  // as measured when the default was 1e4
     const std::unique_ptr<PressureMapping> tr = make_pressure_mapping(
         m, SmoothingMesh(box, grids_for_size(box, smoothing_size_for_ratio(box, 192, 4.0))),
         fluid_panels(fluid, rigid_translations(c)),
@@ -286,6 +287,7 @@ TEST(PressureTransfer, HydrostaticForceOnTheHemisphere) {
   const double archimedes = rho_g * 2.0 / 3.0 * 3.14159265358979 * r * r * r;
   for (PressureMethod m : {PressureMethod::pure, PressureMethod::gf_s, PressureMethod::lf_s}) {
     PressureMappingOptions o;
+    o.lambda = 1e4;  // as measured when the default was 1e4
     const std::unique_ptr<PressureMapping> tr = make_pressure_mapping(
         m, SmoothingMesh(dom, grids_for_size(dom, smoothing_size_for_ratio(dom, 432, 4.0))),
         fluid_panels(fluid, rigid_translations(c)),
