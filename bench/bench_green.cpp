@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include "solver/fluid/GreenFunction.hpp"
+#include "solver/fluid/DeepWaterKernel.hpp"
 
 namespace {
 

@@ -39,7 +39,7 @@
 
 #include "BenchSupport.hpp"
 #include "core/generators/HemisphereGenerator.hpp"
-#include "solver/fluid/GreenFunction.hpp"
+#include "solver/fluid/DeepWaterKernel.hpp"
 #include "solver/fluid/InteriorLid.hpp"
 #include "solver/fluid/PanelMesh.hpp"
 #include "solver/fluid/PanelSolver.hpp"

@@ -87,6 +87,9 @@ void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path,
     throw InputError(path.string(),
                      "the database has headings but no pressure or Froude-Krylov "
                      "exciting forces (Capytaine's layout needs both)");
+  if (db.wavenumbers.size() != nf)
+    throw InputError(path.string(),
+                     "the database has no wavenumbers (Capytaine's layout has them)");
   std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
   const std::filesystem::path tmp = path.string() + ".tmp";
 
@@ -98,7 +101,7 @@ void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path,
   std::vector<double> omega, period, wavenumber, wavelength, direction;
   for (std::size_t k : order) {
     const double w = 2.0 * kPi / db.periods[k];
-    const double kw = w * w / db.gravity;  // deep water (the only depth we solve)
+    const double kw = db.wavenumbers[k];
     omega.push_back(w);
     period.push_back(db.periods[k]);
     wavenumber.push_back(kw);

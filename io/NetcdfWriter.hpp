@@ -3,7 +3,8 @@
 // BEMRosetta's CapyNC_Load open it:
 //   dimensions  omega (ascending, rad/s), wave_direction (rad), radiating_dof, influenced_dof,
 //               complex (= 2: "re", "im")
-//   coordinates omega, period(omega), wavenumber(omega), wavelength(omega) (deep water),
+//   coordinates omega, period(omega), wavenumber(omega) (HydroDatabase::wavenumbers, the water's
+//               dispersion relation), wavelength(omega) = 2 pi / wavenumber,
 //               wave_direction, radiating_dof / influenced_dof (mode names: Surge .. Yaw, then the
 //               generalized modes' names), complex; scalars g, rho, water_depth (inf = deep),
 //               forward_speed (0), body_name (string)
@@ -29,9 +30,9 @@ struct NetcdfOptions {
   bool rigid_only = false;  // modes 1-6 only
 };
 
-// Writes path atomically (a temporary file renamed over it). The database needs Froude-Krylov
-// and pressure excitation when it has headings. Throws InputError for an invalid database or a
-// file libnetcdf cannot create, naming the path and libnetcdf's message.
+// Writes path atomically (a temporary file renamed over it). The database needs its wavenumbers,
+// and Froude-Krylov and pressure excitation when it has headings. Throws InputError for an invalid
+// database or a file libnetcdf cannot create, naming the path and libnetcdf's message.
 void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path,
                   const NetcdfOptions& opt = {});
 

@@ -96,6 +96,14 @@ void HydroDatabase::validate() const {
         throw InputError("hydrodynamic database",
                          "period " + std::to_string(periods[k]) + " s appears twice");
   }
+  if (!wavenumbers.empty() && wavenumbers.size() != periods.size())
+    throw InputError("hydrodynamic database", std::to_string(wavenumbers.size()) +
+                                                  " wavenumbers for " +
+                                                  std::to_string(periods.size()) + " periods");
+  for (double k : wavenumbers)
+    if (!(k > 0.0) || !std::isfinite(k))
+      throw InputError("hydrodynamic database",
+                       "wavenumber " + std::to_string(k) + " 1/m is not positive and finite");
   if (added_mass.size() != periods.size() || damping.size() != periods.size())
     throw InputError("hydrodynamic database", "added mass and damping need one matrix per period");
   for (std::size_t k = 0; k < periods.size(); ++k) {

@@ -56,7 +56,11 @@ struct HydroDatabase {
 
   std::vector<std::string> mode_names;  // n: surge .. yaw, then the generalized modes
   std::vector<double> periods;          // s, > 0, any order (the writers sort)
-  std::vector<double> headings_deg;     // deg
+  // Per period, the wavenumber k of the water's dispersion relation (1/m, > 0; the Green
+  // function's, GreenFunction::wavenumber): NetCDF wavenumber and wavelength. Empty = not known
+  // (the NetCDF writer needs it).
+  std::vector<double> wavenumbers;
+  std::vector<double> headings_deg;  // deg
 
   std::vector<Eigen::MatrixXd> added_mass, damping;          // per period, n x n (kg, N s/m, ...)
   std::optional<Eigen::MatrixXd> added_mass_zero_frequency;  // A(omega = 0), if known

@@ -7,7 +7,9 @@
 
 #include "core/Error.hpp"
 
-// Derivation of the far-field formulas of FarField.hpp (time e^{-i omega t}).
+// Derivation of the far-field formulas of FarField.hpp (time e^{-i omega t}), written for deep
+// water (K = omega^2 / g, Z = e^{Kz}); in general k, Z(z) and c_B are the Green function's
+// (FrequencyGreenFunction.hpp), and the same steps with its far field give the same forms.
 //
 // 1. Far field of the Green function. G = 1/r + 1/r1 + 2K PV int_0^inf e^{k(z+zeta)} J0(kR)/(k-K)
 // dk
@@ -44,8 +46,16 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
 
+void check_waves(const FrequencyGreenFunction& green) {
+  if (!green.has_wave_part())
+    throw InputError("far field",
+                     "the Green function has no waves (a zero- or infinite-frequency "
+                     "limit): no Kochin function, no radiation damping");
+}
+
 void check_fields(const PanelMesh& mesh, Eigen::Index potential_rows, Eigen::Index potential_cols,
-                  Eigen::Index velocity_rows, Eigen::Index velocity_cols, double k) {
+                  Eigen::Index velocity_rows, Eigen::Index velocity_cols,
+                  const FrequencyGreenFunction& green) {
   const Eigen::Index n = mesh.panel_count();
   if (potential_rows != n || velocity_rows != n)
     throw InputError("far field",
@@ -58,8 +68,7 @@ void check_fields(const PanelMesh& mesh, Eigen::Index potential_rows, Eigen::Ind
                      std::to_string(potential_cols) + " potentials but " +
                          std::to_string(velocity_cols) + " normal velocities",
                      "pass one normal-velocity column per potential column");
-  if (!(k > 0.0) || !std::isfinite(k))
-    throw InputError("far field", "wavenumber " + std::to_string(k) + " 1/m is not positive");
+  check_waves(green);
 }
 
 }  // namespace
@@ -72,25 +81,30 @@ std::vector<double> kochin_directions(int n_directions) {
 }
 
 Eigen::MatrixXcd kochin_functions(const PanelMesh& mesh, const Eigen::MatrixXcd& potentials,
-                                  const Eigen::MatrixXcd& normal_velocities, double k,
+                                  const Eigen::MatrixXcd& normal_velocities,
+                                  const FrequencyGreenFunction& green,
                                   const std::vector<double>& directions, KochinRule rule) {
   check_fields(mesh, potentials.rows(), potentials.cols(), normal_velocities.rows(),
-               normal_velocities.cols(), k);
+               normal_velocities.cols(), green);
   const int n = mesh.panel_count();
   const int nd = static_cast<int>(directions.size());
-  const cd i1(0.0, 1.0);
+  const double k = green.wavenumber();
   // H(b) = sum_p [ V_p e_p(b) - phi_p d_p(b) ], e_p = int_p E dS, d_p = int_p dE/dn dS, with
-  // dE/dn = E K (n_z - i (n_x cos b + n_y sin b)). Rows of W hold (e_p, -d_p) so H = W [V; phi].
+  // E = Z(z) e^{-i k (x cos b + y sin b)} and dE/dn = E ((ln Z)'(z) n_z - i k (n_x cos b +
+  // n_y sin b)). Rows of W hold (e_p, -d_p) so H = W [V; phi].
   Eigen::MatrixXcd we(nd, n), wd(nd, n);
   for (int m = 0; m < nd; ++m) {
     const double cb = std::cos(directions[static_cast<std::size_t>(m)]),
                  sb = std::sin(directions[static_cast<std::size_t>(m)]);
     for (int p = 0; p < n; ++p) {
       const PanelGeometry& pg = mesh.panels[static_cast<std::size_t>(p)];
-      const cd dn_factor = k * (pg.normal.z() - i1 * (pg.normal.x() * cb + pg.normal.y() * sb));
-      cd e = 0.0;
+      const double horizontal = pg.normal.x() * cb + pg.normal.y() * sb;
+      cd e = 0.0, d = 0.0;
       auto add = [&](const Eigen::Vector3d& x, double w) {
-        e += w * std::exp(cd(k * x.z(), -k * (x.x() * cb + x.y() * sb)));
+        const VerticalProfile z = green.vertical_profile(x.z());
+        const cd ew = w * std::exp(cd(z.log_value, -k * (x.x() * cb + x.y() * sb)));
+        e += ew;
+        d += ew * cd(z.log_derivative * pg.normal.z(), -k * horizontal);
       };
       if (rule == KochinRule::centroid) {
         add(pg.centroid, pg.area);
@@ -100,19 +114,20 @@ Eigen::MatrixXcd kochin_functions(const PanelMesh& mesh, const Eigen::MatrixXcd&
               pg.far_weights[static_cast<std::size_t>(q)]);
       }
       we(m, p) = e;
-      wd(m, p) = -e * dn_factor;
+      wd(m, p) = -d;
     }
   }
   return we * normal_velocities + wd * potentials;
 }
 
-Eigen::MatrixXcd kochin_lid_term(const LidSources& lid, double k,
+Eigen::MatrixXcd kochin_lid_term(const LidSources& lid, const FrequencyGreenFunction& green,
                                  const std::vector<double>& directions) {
   if (lid.potentials.rows() != static_cast<Eigen::Index>(lid.panels.size()))
     throw InputError("far field", "lid potentials have " + std::to_string(lid.potentials.rows()) +
                                       " rows for " + std::to_string(lid.panels.size()) +
                                       " lid panels");
-  if (!(k > 0.0)) throw InputError("far field", "the wavenumber must be > 0");
+  check_waves(green);
+  const double k = green.wavenumber();
   const cd i1(0.0, 1.0);
   Eigen::MatrixXcd e(static_cast<Eigen::Index>(directions.size()),
                      static_cast<Eigen::Index>(lid.panels.size()));
@@ -124,21 +139,21 @@ Eigen::MatrixXcd kochin_lid_term(const LidSources& lid, double k,
           p.area * std::exp(-i1 * k * (p.centroid.x() * cb + p.centroid.y() * sb));
     }
   }
-  return -lid.coupling * k * (e * lid.potentials);
+  return -lid.coupling * green.free_surface_parameter() * (e * lid.potentials);
 }
 
 namespace {
 
-Eigen::MatrixXd damping_from_kochin(const Eigen::MatrixXcd& h, double omega, double k, double rho,
-                                    int n_directions) {
+Eigen::MatrixXd damping_from_kochin(const Eigen::MatrixXcd& h, const FrequencyGreenFunction& green,
+                                    double rho, int n_directions) {
   // Trapezoidal rule on the periodic integrand: weight 2 pi / n_directions per direction.
   const Eigen::MatrixXcd gram = h.transpose() * h.conjugate();  // (i, j): sum_m H_i conj(H_j)
-  return (rho * omega * k / (4.0 * kPi)) * (2.0 * kPi / n_directions) * gram.real();
+  return (rho * green.omega() * green.kochin_damping_factor() / (4.0 * kPi)) *
+         (2.0 * kPi / n_directions) * gram.real();
 }
 
-void check_damping_arguments(double omega, double rho, int n_directions) {
-  if (!(omega > 0.0) || !(rho > 0.0))
-    throw InputError("far field damping", "omega and rho must be > 0");
+void check_damping_arguments(double rho, int n_directions) {
+  if (!(rho > 0.0)) throw InputError("far field damping", "rho must be > 0");
   if (n_directions < 8)
     throw InputError("far field damping", std::to_string(n_directions) + " directions are too few",
                      "use at least 8 (about K x body size + 16 resolves the Kochin functions)");
@@ -149,60 +164,37 @@ void check_damping_arguments(double omega, double rho, int n_directions) {
 Eigen::MatrixXd far_field_damping(const PanelMesh& mesh,
                                   const Eigen::MatrixXcd& radiation_potential,
                                   const Eigen::MatrixXd& mode_normals, const LidSources& lid,
-                                  double omega, double k, double rho, int n_directions,
+                                  const FrequencyGreenFunction& green, double rho, int n_directions,
                                   KochinRule rule) {
-  check_damping_arguments(omega, rho, n_directions);
+  check_damping_arguments(rho, n_directions);
   const std::vector<double> dirs = kochin_directions(n_directions);
   Eigen::MatrixXcd h =
-      kochin_functions(mesh, radiation_potential, mode_normals.cast<cd>(), k, dirs, rule);
-  if (!lid.panels.empty()) h += kochin_lid_term(lid, k, dirs);
-  return damping_from_kochin(h, omega, k, rho, n_directions);
+      kochin_functions(mesh, radiation_potential, mode_normals.cast<cd>(), green, dirs, rule);
+  if (!lid.panels.empty()) h += kochin_lid_term(lid, green, dirs);
+  return damping_from_kochin(h, green, rho, n_directions);
 }
 
 Eigen::MatrixXd far_field_damping(const PanelMesh& mesh,
                                   const Eigen::MatrixXcd& radiation_potential,
-                                  const Eigen::MatrixXd& mode_normals, double omega, double k,
-                                  double rho, int n_directions, KochinRule rule) {
-  check_damping_arguments(omega, rho, n_directions);
-  const Eigen::MatrixXcd h = kochin_functions(mesh, radiation_potential, mode_normals.cast<cd>(), k,
-                                              kochin_directions(n_directions), rule);
-  return damping_from_kochin(h, omega, k, rho, n_directions);
-}
-
-Eigen::MatrixXcd incident_normal_derivative(const PanelMesh& mesh,
-                                            const Eigen::MatrixXcd& incident_potential, double k,
-                                            const std::vector<double>& headings) {
-  const int n = mesh.panel_count();
-  if (incident_potential.rows() != n ||
-      incident_potential.cols() != static_cast<Eigen::Index>(headings.size()))
-    throw InputError("far field", "incident potentials are " +
-                                      std::to_string(incident_potential.rows()) + " x " +
-                                      std::to_string(incident_potential.cols()) + " for " +
-                                      std::to_string(n) + " panels and " +
-                                      std::to_string(headings.size()) + " headings");
-  const cd i1(0.0, 1.0);
-  Eigen::MatrixXcd d(n, incident_potential.cols());
-  for (Eigen::Index h = 0; h < d.cols(); ++h) {
-    const double cb = std::cos(headings[static_cast<std::size_t>(h)]),
-                 sb = std::sin(headings[static_cast<std::size_t>(h)]);
-    for (int p = 0; p < n; ++p) {
-      const Eigen::Vector3d& nv = mesh.panels[static_cast<std::size_t>(p)].normal;
-      d(p, h) = incident_potential(p, h) * k * (nv.z() + i1 * (nv.x() * cb + nv.y() * sb));
-    }
-  }
-  return d;
+                                  const Eigen::MatrixXd& mode_normals,
+                                  const FrequencyGreenFunction& green, double rho, int n_directions,
+                                  KochinRule rule) {
+  check_damping_arguments(rho, n_directions);
+  const Eigen::MatrixXcd h = kochin_functions(mesh, radiation_potential, mode_normals.cast<cd>(),
+                                              green, kochin_directions(n_directions), rule);
+  return damping_from_kochin(h, green, rho, n_directions);
 }
 
 Eigen::MatrixXcd haskind_from_kochin(const PanelMesh& mesh,
                                      const Eigen::MatrixXcd& radiation_potential,
-                                     const Eigen::MatrixXd& mode_normals, double k, double rho,
-                                     double g, const std::vector<double>& headings,
-                                     KochinRule rule) {
+                                     const Eigen::MatrixXd& mode_normals,
+                                     const FrequencyGreenFunction& green, double rho,
+                                     const std::vector<double>& headings, KochinRule rule) {
   std::vector<double> opposite(headings);
   for (double& b : opposite) b += kPi;
   const Eigen::MatrixXcd h =
-      kochin_functions(mesh, radiation_potential, mode_normals.cast<cd>(), k, opposite, rule);
-  return -rho * g * h.transpose();
+      kochin_functions(mesh, radiation_potential, mode_normals.cast<cd>(), green, opposite, rule);
+  return -rho * green.gravity() * h.transpose();
 }
 
 }  // namespace flexwave

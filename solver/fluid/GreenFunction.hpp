@@ -1,53 +1,74 @@
-// Wave part of the infinite-depth free-surface Green function (pulsating source), time
-// dependence exp(-i omega t), z up, free surface z = 0, K = omega^2 / g (FORMULATION.md section 0):
+// The free-surface Green function of the panel solver, as an interface: the water (depth, the
+// free-surface condition) that the body is in. PanelSolver, the far field (FarField.hpp) and the
+// writers take it; nothing outside its implementations assumes a dispersion relation, an image or
+// a vertical profile.
 //
-//   G(x, xi) = 1/r + 1/r1 + G_w,
-//   G_w = 2K PV int_0^inf e^{k v} J0(k R) / (k - K) dk + 2 pi i K e^{K v} J0(K R) = K F(K R, K v),
+//   G(x, xi) = 1/r + sum_m s_m / r_m + G_w(x, xi),
 //
-// R = horizontal distance of field point x and source point xi, v = z + zeta <= 0 (Wehausen &
-// Laitone 1960; Newman 1985, J. Eng. Math. 19:57). Only the wave part is here; the Rankine parts
-// 1/r + 1/r1 are integrated over panels in closed form elsewhere.
+// r = |x - xi|, r_m = |x - xi_m| with xi_m = (xi, eta, z_offset_m + z_sign_m zeta) the m-th image
+// of the source (RankineImage), G_w the wave part (FrequencyGreenFunction.hpp, with the
+// conventions). The solver integrates the Rankine parts 1/r and s_m / r_m over the panels in
+// closed form once per mesh (RankineIntegrals.hpp), at the field point's image
+// x_m = (x, y, z_sign_m (z - z_offset_m)), since |x - xi_m| = |x_m - xi|; the wave part per
+// frequency by quadrature.
 //
-// Accuracy: relative error <= 1e-7 of F and of the gradient (F_X, F_Y) (see the error record in
-// GreenFunction.cpp and tests/unit/test_green_function.cpp). Cost: a few tens of nanoseconds per
-// call (bench/bench_green.cpp). Thread-safe; the tables are built once, on first use (~0.1 s).
+// Implementations:
+//   DeepWaterGreenFunction           infinite depth, g dphi/dz = omega^2 phi on z = 0: image
+//                                    +1/r1 in z = 0, k = omega^2 / g, Z = e^{k z} (Wehausen &
+//                                    Laitone 1960; Newman 1985)
+// The infinite- and zero-frequency limits (phi = 0 on z = 0: image -1/r1; dphi/dz = 0: image
+// +1/r1; neither has a wave part) and finite depth (F. John 1950, Comm. Pure Appl. Math. 3:45:
+// images in z = 0 and z = -h, the eigenfunction series with the imaginary roots of the dispersion
+// relation, Z = cosh k(z + h) / cosh k h, c_B from the group velocity) fit the same interface. PanelSolver's interior lid needs a finite free-surface
+// parameter nu (its columns are nu S, from dG/dzeta = nu G on zeta = 0); neither limit needs a
+// lid (no irregular frequencies: the interior problem has phi = 0 on the body and phi = 0 or
+// dphi/dz = 0 on the waterplane, uniquely solvable).
+//
+// Adding a Green function changes these files only:
+//   solver/fluid/<Name>GreenFunction.hpp, .cpp
+//       the class: name, depth, images, dispersion relation, and its FrequencyGreenFunction
+//       (FrequencyParameters; wave part for one pair, a batch and a panel rule; vertical profile)
+//   tests/unit/test_<name>_green_function.cpp
+//       its tests
+//   solver/fluid/GreenFunction.hpp
+//       a line in the list of implementations above
+//   src/pipeline/CaseModels.cpp
+//       case_green_function, where a case selects it (and the case schema, for a new key)
+// PanelSolver, FarField, the writers (through HydroDatabase::water_depth and wavenumbers) and the
+// mesh check (CheckCommand) take it as it is.
 #pragma once
 
-#include <complex>
+#include <memory>
+#include <string>
+#include <vector>
 
-#include <Eigen/Core>
+#include "solver/fluid/FrequencyGreenFunction.hpp"
 
 namespace flexwave {
 
-// Wave part in nondimensional variables: F(X, Y) with X = K R >= 0, Y = K (z + zeta) <= 0, and
-// its partial derivatives dF/dX, dF/dY. G_w = K F;  dG_w/dR = K^2 F_X;  dG_w/dz = dG_w/dzeta =
-// K^2 F_Y. Exactly: Im F = 2 pi e^Y J0(X) and F_Y = F + 2 / sqrt(X^2 + Y^2).
-struct WaveGreenTerms {
-  std::complex<double> f, f_x, f_y;
+// One image term s / |x - xi_m| of the Rankine part, xi_m = (xi, eta, z_offset + z_sign zeta):
+// z_sign = -1 is the reflection in the plane z = z_offset / 2, +1 a vertical translation.
+struct RankineImage {
+  double strength = 1.0;  // s: +1 (dphi/dz = 0 or deep water on z = 0), -1 (phi = 0)
+  double z_sign = -1.0;
+  double z_offset = 0.0;  // m
 };
 
-// Throws std::domain_error for X < 0, Y > 0, NaN, and at the singular point X = Y = 0 (where
-// F ~ -2 log sqrt(X^2 + Y^2)). Any other point of the closed quarter plane is valid, including
-// X = 0 (then f_x = 0) and Y = 0.
-WaveGreenTerms wave_green_nondimensional(double x, double y);
-
-// The same at the points (x[l], y[l]), l < x.size(), for the panel solver's one-point pairs:
-// eight points at a time through the tables (the steps that do not depend on the table square
-// run across the points, so the compiler vectorises them), the other regions by the function
-// above. Results agree with it to rounding (about 1e-15 relative); F_Y = F + 2 / sqrt(X^2 + Y^2).
-// f and f_x must have the size of x (std::invalid_argument otherwise). Throws as the function
-// above for any invalid point.
-void wave_green_nondimensional(const Eigen::Ref<const Eigen::ArrayXd>& x,
-                               const Eigen::Ref<const Eigen::ArrayXd>& y,
-                               Eigen::Ref<Eigen::ArrayXcd> f, Eigen::Ref<Eigen::ArrayXcd> f_x);
-
-// Dimensional wave part at field point p from source point q (both z <= 0, metres), wavenumber
-// k = omega^2 / g > 0 (1/m): value (1/m) and gradient with respect to the FIELD point p (1/m^2).
-// Throws std::domain_error for k <= 0, a point above the free surface, or p = q' on z = 0.
-struct GreenValue {
-  std::complex<double> value;
-  Eigen::Vector3cd gradient;
+class GreenFunction {
+ public:
+  virtual ~GreenFunction() = default;
+  // For logs and the mesh check, e.g. "deep water".
+  virtual std::string name() const = 0;
+  // Water depth h (m), +infinity for infinite depth (what the WAMIT and NetCDF files write).
+  virtual double water_depth() const = 0;
+  // The images of the Rankine part (frequency independent).
+  virtual std::vector<RankineImage> rankine_images() const = 0;
+  // Dispersion relation: the wavenumber k (1/m) of the propagating waves at omega (rad/s) and
+  // gravity g (m/s^2). Throws InputError for omega <= 0 or g <= 0.
+  virtual double wavenumber(double omega, double gravity) const = 0;
+  // Everything else at one frequency. Throws InputError for omega <= 0 or g <= 0.
+  virtual std::shared_ptr<const FrequencyGreenFunction> at_frequency(double omega,
+                                                                     double gravity) const = 0;
 };
-GreenValue wave_green(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double k);
 
 }  // namespace flexwave

@@ -15,7 +15,6 @@
 
 #include "core/Error.hpp"
 #include "solver/fluid/ComplexLu.hpp"
-#include "solver/fluid/GreenFunction.hpp"
 #include "solver/fluid/RankineIntegrals.hpp"
 
 namespace flexwave {
@@ -27,6 +26,9 @@ using cd = std::complex<double>;
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// Character chi_c(e) = (-1)^popcount(c & e) of symmetry class c at group element e.
+double chi(int c, int e) { return (std::popcount(static_cast<unsigned>(c & e)) & 1) ? -1.0 : 1.0; }
 
 // Gauss-Legendre 2-point nodes on [0, 1].
 constexpr double kG2[2] = {0.5 - 0.28867513459481287, 0.5 + 0.28867513459481287};
@@ -84,6 +86,7 @@ void PanelOptions::validate() const {
     throw InputError("panel options", "lid_self must be finite and non-zero");
   if (!(rankine_far_factor >= 2.0))
     throw InputError("panel options", "rankine_far_factor must be >= 2");
+  if (!green_function) throw InputError("panel options", "no Green function");
 }
 
 PanelSolver::PanelSolver(PanelMesh mesh, PanelOptions options, std::vector<PanelGeometry> lid)
@@ -104,21 +107,31 @@ PanelSolver::PanelSolver(PanelMesh mesh, PanelOptions options, std::vector<Panel
     }
   }
   find_symmetry();
-  // Rankine parts: 1/r (panel j at x_i) and the image 1/r1 (panel j at the mirror image of x_i),
-  // at the representatives' collocation points only.
+  // Rankine parts: 1/r (panel j at x_i) and the images s_m / r_m (panel j at the images
+  // x_m = (x, y, z_sign (z - z_offset)) of x_i, GreenFunction.hpp), at the representatives'
+  // collocation points only.
+  const std::vector<RankineImage> images = options_.green_function->rankine_images();
   const int nr = static_cast<int>(reps_.size());
   rankine_source_.resize(nr, n);
   rankine_dipole_.resize(nr, n);
+  const double far = options_.rankine_far_factor;
 #pragma omp parallel for schedule(dynamic, 16)
   for (int ri = 0; ri < nr; ++ri) {
     const Eigen::Vector3d x = all_panels_[static_cast<std::size_t>(reps_[ri])].centroid;
-    const Eigen::Vector3d xm(x.x(), x.y(), -x.z());
     for (int j = 0; j < n; ++j) {
-      const PanelGeometry& p = all_panels_[static_cast<std::size_t>(j)];
-      const RankineIntegrals direct = rankine_integrals(p, x, options_.rankine_far_factor);
-      const RankineIntegrals image = rankine_integrals(p, xm, options_.rankine_far_factor);
-      rankine_source_(ri, j) = direct.source + image.source;
-      rankine_dipole_(ri, j) = direct.dipole + image.dipole;
+      const RankineIntegrals direct =
+          rankine_integrals(all_panels_[static_cast<std::size_t>(j)], x, far);
+      rankine_source_(ri, j) = direct.source;
+      rankine_dipole_(ri, j) = direct.dipole;
+    }
+    for (const RankineImage& m : images) {
+      const Eigen::Vector3d xm(x.x(), x.y(), m.z_sign * (x.z() - m.z_offset));
+      for (int j = 0; j < n; ++j) {
+        const RankineIntegrals image =
+            rankine_integrals(all_panels_[static_cast<std::size_t>(j)], xm, far);
+        rankine_source_(ri, j) += m.strength * image.source;
+        rankine_dipole_(ri, j) += m.strength * image.dipole;
+      }
     }
   }
 }
@@ -188,78 +201,46 @@ Eigen::MatrixXd PanelSolver::rigid_mode_normals(const Eigen::Vector3d& origin) c
 // Wave part of S and D of panel j at the field point x: the subdivided near rule within
 // near_factor diameters, the panel's far rule within far_factor (or where the panel is long
 // against the wave), the centroid beyond.
-void PanelSolver::wave_part(const Eigen::Vector3d& x, int j, double k, std::complex<double>& sw,
-                            std::complex<double>& dw) const {
+void PanelSolver::wave_part(const Eigen::Vector3d& x, int j, const FrequencyGreenFunction& green,
+                            std::complex<double>& sw, std::complex<double>& dw) const {
   const PanelGeometry& p = all_panels_[static_cast<std::size_t>(j)];
   const Quadrature& q = quadrature_[static_cast<std::size_t>(j)];
   const double dist = (x - p.centroid).norm() / p.diameter;
   sw = 0.0;
   dw = 0.0;
-  auto add = [&](const Eigen::Vector3d& xi, double w) {
-    const GreenValue gv = wave_green(x, xi, k);
-    // grad_xi G_w = (-dG/dx, -dG/dy, +dG/dz): G_w depends on x - xi horizontally, z + zeta
-    // vertically.
-    const cd dn = -gv.gradient.x() * p.normal.x() - gv.gradient.y() * p.normal.y() +
-                  gv.gradient.z() * p.normal.z();
-    sw += w * gv.value;
-    dw += w * dn;
-  };
-  if (dist > options_.far_factor && k * p.diameter <= options_.one_point_max_kd) {
-    add(p.centroid, p.area);
+  if (!green.has_wave_part()) return;
+  if (dist > options_.far_factor && green.wavenumber() * p.diameter <= options_.one_point_max_kd) {
+    const WavePartValue v = green.wave_part(x, p.centroid);
+    const Eigen::Vector3cd& gs = v.source_gradient;
+    sw += p.area * v.value;
+    dw += p.area * (gs.x() * p.normal.x() + gs.y() * p.normal.y() + gs.z() * p.normal.z());
     return;
   }
-  // The panel's far or subdivided near rule: all its points in one batched call.
+  // The panel's far or subdivided near rule: all its points in one call.
   const bool far = dist > options_.near_factor;
-  const std::vector<Eigen::Vector3d>& pts = far ? q.far_points : q.near_points;
-  const std::vector<double>& wts = far ? q.far_weights : q.near_weights;
-  const int m = static_cast<int>(pts.size());
-  constexpr int kMaxPoints = 4 * 16 * 16;  // near_subdivision <= 16, 2 x 2 points per cell
-  if (m > kMaxPoints) {
-    for (int b = 0; b < m; ++b)
-      add(pts[static_cast<std::size_t>(b)], wts[static_cast<std::size_t>(b)]);
-    return;
-  }
-  Eigen::Array<double, Eigen::Dynamic, 1, 0, kMaxPoints, 1> bx(m), by(m), bh(m);
-  Eigen::Array<cd, Eigen::Dynamic, 1, 0, kMaxPoints, 1> bf(m), bfx(m);
-  for (int b = 0; b < m; ++b) {
-    const Eigen::Vector3d& xi = pts[static_cast<std::size_t>(b)];
-    const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-    bh(b) = std::sqrt(dx * dx + dy * dy);
-    bx(b) = k * bh(b);
-    by(b) = k * (x.z() + xi.z());
-  }
-  wave_green_nondimensional(bx, by, bf, bfx);
-  const double k2 = k * k;
-  for (int b = 0; b < m; ++b) {
-    const Eigen::Vector3d& xi = pts[static_cast<std::size_t>(b)];
-    const double w = wts[static_cast<std::size_t>(b)];
-    // As wave_green: G_w = K F, dG_w/dR = K^2 F_X, dG_w/dz = K^2 (F + 2 / r), then
-    // grad_xi G_w = (-dG/dx, -dG/dy, +dG/dz).
-    const double h = bh(b);
-    const cd radial = h > 0.0 ? k2 * bfx(b) / h : cd(0.0);
-    const cd gz = k2 * (bf(b) + 2.0 / std::sqrt(bx(b) * bx(b) + by(b) * by(b)));
-    const cd dn = -radial * (x.x() - xi.x()) * p.normal.x() -
-                  radial * (x.y() - xi.y()) * p.normal.y() + gz * p.normal.z();
-    sw += w * k * bf(b);
-    dw += w * dn;
-  }
+  green.wave_part_integrals(x, far ? q.far_points : q.near_points,
+                            far ? q.far_weights : q.near_weights, p.normal, sw, dw);
 }
 
 // No symmetry (reps = all panels in order): A^T and S V in one pass. A pair whose wave part takes
-// the one-point rule both ways is evaluated once for (i, j) and (j, i): G_w depends on the
-// horizontal distance and z + zeta only, so G_w(x_j, c_i) = G_w(x_i, c_j) and the field-point
-// gradient changes the sign of its horizontal part. Each entry is written by one thread (the
+// the one-point rule both ways is evaluated once for (i, j) and (j, i): by reciprocity
+// G_w(x_j, c_i) = G_w(x_i, c_j), and the source-point gradient of the one is the field-point
+// gradient of the other (FrequencyGreenFunction.hpp). Each entry is written by one thread (the
 // pair's smaller index for the shared pairs, the row's otherwise); S V is summed per thread.
-void PanelSolver::assemble_without_symmetry(double k, const Eigen::MatrixXcd& vt,
-                                            Eigen::MatrixXcd& at, Eigen::MatrixXcd& rhs) const {
+void PanelSolver::assemble_without_symmetry(const FrequencyGreenFunction& green,
+                                            const Eigen::MatrixXcd& vt, Eigen::MatrixXcd& at,
+                                            Eigen::MatrixXcd& rhs) const {
   const int n = mesh_.panel_count(), nt = n + n_lid_;
   const int nrhs = static_cast<int>(vt.rows());
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < nt; ++c) at.col(c).setZero();
   const int n_threads = omp_get_max_threads();
   std::vector<Eigen::MatrixXcd> acc(static_cast<std::size_t>(n_threads));
+  const bool waves = green.has_wave_part();
+  const double k = green.wavenumber(), nu = green.free_surface_parameter();
   const auto one_point = [&](double dist, const PanelGeometry& p) {
-    return dist > options_.far_factor * p.diameter && k * p.diameter <= options_.one_point_max_kd;
+    return waves && dist > options_.far_factor * p.diameter &&
+           k * p.diameter <= options_.one_point_max_kd;
   };
   // Entry of A and S for collocation i, panel j, from the wave part's sw, dw.
   const auto entries = [&](int i, int j, cd sw, cd dw, cd& a_ij, cd& s_ij) {
@@ -268,7 +249,7 @@ void PanelSolver::assemble_without_symmetry(double k, const Eigen::MatrixXcd& vt
       a_ij = rankine_dipole_(i, j) + dw;
     } else {
       s_ij = 0.0;
-      a_ij = options_.lid_coupling * k * (rankine_source_(i, j) + sw);
+      a_ij = options_.lid_coupling * nu * (rankine_source_(i, j) + sw);
     }
     if (j == i) a_ij += i < n ? -2.0 * kPi : options_.lid_self;
   };
@@ -276,12 +257,11 @@ void PanelSolver::assemble_without_symmetry(double k, const Eigen::MatrixXcd& vt
   {
     Eigen::MatrixXcd& sv = acc[static_cast<std::size_t>(omp_get_thread_num())];
     sv = Eigen::MatrixXcd::Zero(nrhs, nt);
-    // The shared one-point pairs of a row, evaluated in batches (X = K R, Y = K (z + zeta)).
+    // The shared one-point pairs of a row, evaluated in batches (horizontal distance, depth).
     constexpr int kBatch = 256;
     std::vector<int> batch_j(kBatch);
-    Eigen::ArrayXd bx(kBatch), by(kBatch), bh(kBatch);
-    Eigen::ArrayXcd bf(kBatch), bfx(kBatch);
-    const double k2 = k * k;
+    Eigen::ArrayXd bh(kBatch), bzeta(kBatch);
+    Eigen::ArrayXcd bvalue(kBatch), bradial(kBatch), bdz(kBatch), bdzeta(kBatch);
 #pragma omp for schedule(dynamic, 8)
     for (int i = 0; i < nt; ++i) {
       const PanelGeometry& pi = all_panels_[static_cast<std::size_t>(i)];
@@ -290,19 +270,18 @@ void PanelSolver::assemble_without_symmetry(double k, const Eigen::MatrixXcd& vt
       int nb = 0;
       const auto flush = [&] {
         if (nb == 0) return;
-        wave_green_nondimensional(bx.head(nb), by.head(nb), bf.head(nb), bfx.head(nb));
+        green.wave_part(x.z(), bh.head(nb), bzeta.head(nb), bvalue.head(nb), bradial.head(nb),
+                        bdz.head(nb), bdzeta.head(nb));
         for (int b = 0; b < nb; ++b) {
           const int j = batch_j[static_cast<std::size_t>(b)];
           const PanelGeometry& p = all_panels_[static_cast<std::size_t>(j)];
-          // As wave_green: G_w = K F, dG_w/dR = K^2 F_X, dG_w/dz = K^2 (F + 2 / r).
-          const double h = bh(b);
-          const cd value = k * bf(b);
-          const cd radial = h > 0.0 ? k2 * bfx(b) / h : cd(0.0);
+          // grad_x G_w = (radial dx, radial dy, dG/dz), grad_xi G_w = (-radial dx, -radial dy,
+          // dG/dzeta) at (x_i, c_j); reciprocity swaps them for (x_j, c_i).
+          const cd value = bvalue(b), radial = bradial(b);
           const double dx = x.x() - p.centroid.x(), dy = x.y() - p.centroid.y();
           const cd gx = radial * dx, gy = radial * dy;
-          const cd gz = k2 * (bf(b) + 2.0 / std::sqrt(bx(b) * bx(b) + by(b) * by(b)));
-          const cd dn_ij = -gx * p.normal.x() - gy * p.normal.y() + gz * p.normal.z();
-          const cd dn_ji = gx * pi.normal.x() + gy * pi.normal.y() + gz * pi.normal.z();
+          const cd dn_ij = -gx * p.normal.x() - gy * p.normal.y() + bdzeta(b) * p.normal.z();
+          const cd dn_ji = gx * pi.normal.x() + gy * pi.normal.y() + bdz(b) * pi.normal.z();
           cd a_ij, s_ij, a_ji, s_ji;
           entries(i, j, p.area * value, p.area * dn_ij, a_ij, s_ij);
           entries(j, i, pi.area * value, pi.area * dn_ji, a_ji, s_ji);
@@ -322,13 +301,12 @@ void PanelSolver::assemble_without_symmetry(double k, const Eigen::MatrixXcd& vt
           const double h = std::sqrt(dx * dx + dy * dy);
           batch_j[static_cast<std::size_t>(nb)] = j;
           bh(nb) = h;
-          bx(nb) = k * h;
-          by(nb) = k * (x.z() + p.centroid.z());
+          bzeta(nb) = p.centroid.z();
           if (++nb == kBatch) flush();
           continue;
         }
         cd sw, dw;
-        wave_part(x, j, k, sw, dw);
+        wave_part(x, j, green, sw, dw);
         cd a_ij, s_ij;
         entries(i, j, sw, dw, a_ij, s_ij);
         col_i[j] += a_ij;
@@ -339,6 +317,64 @@ void PanelSolver::assemble_without_symmetry(double k, const Eigen::MatrixXcd& vt
   }
   rhs = acc[0];
   for (int t = 1; t < n_threads; ++t) rhs += acc[static_cast<std::size_t>(t)];
+}
+
+// phi_I and dphi_I/dn of every heading at the body centroids (FrequencyResult's incident fields).
+void PanelSolver::incident_waves(const FrequencyGreenFunction& green,
+                                 const std::vector<double>& headings, FrequencyResult& r) const {
+  const int n = mesh_.panel_count(), nh = static_cast<int>(headings.size());
+  r.incident_potential.resize(n, nh);
+  r.incident_normal_derivative.resize(n, nh);
+  Eigen::Matrix3Xd centroids(3, n), normals(3, n);
+  for (int p = 0; p < n; ++p) {
+    centroids.col(p) = mesh_.panels[static_cast<std::size_t>(p)].centroid;
+    normals.col(p) = mesh_.panels[static_cast<std::size_t>(p)].normal;
+  }
+  for (int h = 0; h < nh; ++h)
+    green.incident_wave(centroids, normals, headings[static_cast<std::size_t>(h)],
+                        r.incident_potential.col(h), r.incident_normal_derivative.col(h));
+}
+
+// With symmetry: one row of every class system per representative, A_c(r, r') =
+// sum_e chi_c(e) A(r, image(r', e)) into the stored transposes at[c], (S_c V_c)(r) into rhs[c] from
+// the class right-hand sides vc[c] (nrhs x body representatives).
+void PanelSolver::assemble_with_symmetry(const FrequencyGreenFunction& green,
+                                         const std::vector<Eigen::MatrixXcd>& vc,
+                                         std::vector<Eigen::MatrixXcd>& at,
+                                         std::vector<Eigen::MatrixXcd>& rhs) const {
+  const int n = mesh_.panel_count(), nt = n + n_lid_, nr = static_cast<int>(reps_.size());
+  const int ng = group_size_, nrhs = static_cast<int>(vc[0].rows());
+  const double nu = green.free_surface_parameter();
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int ri = 0; ri < nr; ++ri) {
+    const int i = reps_[ri];
+    const Eigen::Vector3d x = all_panels_[static_cast<std::size_t>(i)].centroid;
+    std::vector<cd*> col(static_cast<std::size_t>(ng));
+    Eigen::MatrixXcd sv = Eigen::MatrixXcd::Zero(nrhs, ng);  // (S_c V_c)(ri) for every class
+    for (int c = 0; c < ng; ++c) {
+      at[static_cast<std::size_t>(c)].col(ri).setZero();
+      col[static_cast<std::size_t>(c)] = at[static_cast<std::size_t>(c)].col(ri).data();
+    }
+    for (int j = 0; j < nt; ++j) {
+      cd sw, dw;
+      wave_part(x, j, green, sw, dw);
+      cd a_ij, s_ij = 0.0;
+      if (j < n) {
+        s_ij = rankine_source_(ri, j) + sw;
+        a_ij = rankine_dipole_(ri, j) + dw;
+      } else {
+        a_ij = options_.lid_coupling * nu * (rankine_source_(ri, j) + sw);
+      }
+      if (j == i) a_ij += i < n ? -2.0 * kPi : options_.lid_self;
+      const int rj = rep_of_[j], e = elem_of_[j];
+      for (int c = 0; c < ng; ++c) {
+        const double sign = chi(c, e);
+        col[static_cast<std::size_t>(c)][rj] += sign * a_ij;
+        if (j < n) sv.col(c) += (sign * s_ij) * vc[static_cast<std::size_t>(c)].col(rj);
+      }
+    }
+    for (int c = 0; c < ng; ++c) rhs[static_cast<std::size_t>(c)].col(ri) = sv.col(c);
+  }
 }
 
 FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_normals,
@@ -355,38 +391,28 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
   FrequencyResult r;
   r.omega = omega;
   const double g = options_.gravity, rho = options_.water_density;
-  const double k = omega * omega / g;
-  r.k = k;
+  r.green = options_.green_function->at_frequency(omega, g);
+  const FrequencyGreenFunction& green = *r.green;
+  r.k = green.wavenumber();
+  if (n_lid_ > 0 && !std::isfinite(green.free_surface_parameter()))
+    throw InputError("fluid solver",
+                     "the interior lid needs a finite free-surface condition, which the " +
+                         options_.green_function->name() + " Green function does not have",
+                     "solve without a lid (this Green function has no irregular frequencies)");
 
   // Right-hand sides first: radiation (V = psi . n) and diffraction (V = -dphi_I/dn), split into
   // the symmetry classes, V_c(r) = (1/|G|) sum_e chi_c(e) V(image(r, e)), so that the assembly
   // can accumulate S_c V_c row by row without storing S.
   const int nt = n + n_lid_, nr = static_cast<int>(reps_.size()), nbr = n_body_reps_;
   const int ng = group_size_;
-  auto chi = [](int c, int e) {
-    return (std::popcount(static_cast<unsigned>(c & e)) & 1) ? -1.0 : 1.0;
-  };
   const int nm = static_cast<int>(mode_normals.cols()), nh = static_cast<int>(headings.size());
   const int nrhs = nm + nh;
   Eigen::MatrixXcd v(n, nrhs);
   v.leftCols(nm) = mode_normals.cast<cd>();
-  r.incident_potential.resize(n, nh);
-  Eigen::MatrixXcd dphi_i(n, nh);
+  incident_waves(green, headings, r);
+  v.rightCols(nh) = -r.incident_normal_derivative;
+  const Eigen::MatrixXcd& dphi_i = r.incident_normal_derivative;
   const cd i1(0.0, 1.0);
-  for (int h = 0; h < nh; ++h) {
-    const double cb = std::cos(headings[static_cast<std::size_t>(h)]),
-                 sb = std::sin(headings[static_cast<std::size_t>(h)]);
-    for (int p = 0; p < n; ++p) {
-      const PanelGeometry& pg = mesh_.panels[static_cast<std::size_t>(p)];
-      const Eigen::Vector3d& c = pg.centroid;
-      const cd phi =
-          -i1 * (g / omega) * std::exp(k * c.z()) * std::exp(i1 * k * (c.x() * cb + c.y() * sb));
-      r.incident_potential(p, h) = phi;
-      dphi_i(p, h) =
-          phi * (i1 * k * cb * pg.normal.x() + i1 * k * sb * pg.normal.y() + k * pg.normal.z());
-      v(p, nm + h) = -dphi_i(p, h);
-    }
-  }
   // Rows of the class right-hand sides, transposed (nrhs x reps) so that a row is contiguous.
   std::vector<Eigen::MatrixXcd> vc(static_cast<std::size_t>(ng)), rhs(static_cast<std::size_t>(ng));
   for (int c = 0; c < ng; ++c) {
@@ -400,9 +426,9 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
   }
 
   // Influence matrices: Rankine parts plus the wave part by quadrature. With a lid (extended
-  // equation): unknowns (phi_body, phi_lid); body rows  (D_bb - 2 pi I) phi_b + c K S_bl phi_l =
-  // S_bb V, lid rows  D_lb phi_b + (lid_self I + c K S_ll) phi_l = S_lb V, using dG/dzeta = K G on
-  // zeta = 0. One system per symmetry class c: A_c(r, r') = sum_e chi_c(e) A(r, image(r', e)),
+  // equation): unknowns (phi_body, phi_lid); body rows  (D_bb - 2 pi I) phi_b + c nu S_bl phi_l =
+  // S_bb V, lid rows  D_lb phi_b + (lid_self I + c nu S_ll) phi_l = S_lb V, using dG/dzeta = nu G
+  // on zeta = 0. One system per symmetry class c: A_c(r, r') = sum_e chi_c(e) A(r, image(r', e)),
   // stored transposed (row r of A_c is column r of the stored matrix: contiguous writes, zeroed
   // and first touched by the thread that fills it); (S_c V_c)(r) accumulated on the fly.
   auto t0 = std::chrono::steady_clock::now();
@@ -412,40 +438,10 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
     m.resize(nr, nr);
     advise_huge_pages(m.data(), static_cast<std::size_t>(m.size()) * sizeof(cd));
   }
-  if (ng == 1) {
-    assemble_without_symmetry(k, vc[0], at[0], rhs[0]);
-  } else {
-#pragma omp parallel for schedule(dynamic, 8)
-    for (int ri = 0; ri < nr; ++ri) {
-      const int i = reps_[ri];
-      const Eigen::Vector3d x = all_panels_[static_cast<std::size_t>(i)].centroid;
-      std::vector<cd*> col(static_cast<std::size_t>(ng));
-      Eigen::MatrixXcd sv = Eigen::MatrixXcd::Zero(nrhs, ng);  // (S_c V_c)(ri) for every class
-      for (int c = 0; c < ng; ++c) {
-        at[static_cast<std::size_t>(c)].col(ri).setZero();
-        col[static_cast<std::size_t>(c)] = at[static_cast<std::size_t>(c)].col(ri).data();
-      }
-      for (int j = 0; j < nt; ++j) {
-        cd sw, dw;
-        wave_part(x, j, k, sw, dw);
-        cd a_ij, s_ij = 0.0;
-        if (j < n) {
-          s_ij = rankine_source_(ri, j) + sw;
-          a_ij = rankine_dipole_(ri, j) + dw;
-        } else {
-          a_ij = options_.lid_coupling * k * (rankine_source_(ri, j) + sw);
-        }
-        if (j == i) a_ij += i < n ? -2.0 * kPi : options_.lid_self;
-        const int rj = rep_of_[j], e = elem_of_[j];
-        for (int c = 0; c < ng; ++c) {
-          const double sign = chi(c, e);
-          col[static_cast<std::size_t>(c)][rj] += sign * a_ij;
-          if (j < n) sv.col(c) += (sign * s_ij) * vc[static_cast<std::size_t>(c)].col(rj);
-        }
-      }
-      for (int c = 0; c < ng; ++c) rhs[static_cast<std::size_t>(c)].col(ri) = sv.col(c);
-    }
-  }
+  if (ng == 1)
+    assemble_without_symmetry(green, vc[0], at[0], rhs[0]);
+  else
+    assemble_with_symmetry(green, vc, at, rhs);
   r.seconds_assembly = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();

@@ -11,6 +11,7 @@
 #include "core/generators/HemisphereGenerator.hpp"
 #include "io/MeshReader.hpp"
 #include "io/StructuralModelReader.hpp"
+#include "solver/fluid/DeepWaterGreenFunction.hpp"
 #include "solver/fluid/InteriorLid.hpp"
 #include "solver/fluid/PanelMesh.hpp"
 
@@ -243,7 +244,12 @@ PanelOptions panel_options(const CaseSpec& c) {
   po.water_density = c.water_density;
   po.gravity = c.gravity;
   po.mixed_precision_lu = c.fluid_mixed_precision_lu;
+  po.green_function = case_green_function(c);
   return po;
+}
+
+std::shared_ptr<const GreenFunction> case_green_function(const CaseSpec&) {
+  return std::make_shared<const DeepWaterGreenFunction>();
 }
 
 std::vector<std::string> wetted_sets(const CaseSpec& c) {

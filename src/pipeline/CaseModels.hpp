@@ -2,6 +2,7 @@
 // read), one shell section per element set, the fluid (wetted) mesh.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "core/SurfaceMesh.hpp"
 #include "io/MeshReader.hpp"
 #include "io/StructuralModelReader.hpp"
+#include "solver/fluid/GreenFunction.hpp"
 #include "solver/fluid/PanelSolver.hpp"
 #include "solver/structure/ShellModel.hpp"
 
@@ -40,8 +42,11 @@ ShellModel build_shell_model(const CaseSpec& c);
 // The panel solver of the case's fluid mesh `wetted` (from build_fluid_mesh): its panels, the
 // interior lid unless [fluid] lid = false, the environment's density and gravity.
 PanelSolver build_panel_solver(const CaseSpec& c, const SurfaceMesh& wetted);
-// The fluid solver's options of the case: water density, gravity, [fluid] lu_precision.
+// The fluid solver's options of the case: water density, gravity, [fluid] lu_precision, the
+// Green function.
 PanelOptions panel_options(const CaseSpec& c);
+// The water of the case (GreenFunction.hpp): deep water, the only one the case schema offers.
+std::shared_ptr<const GreenFunction> case_green_function(const CaseSpec& c);
 // The structure's wetted sets: [hydrostatics] wetted_sets, else the generator's outer hull
 // (barge: bottom, side, end; cylinder: shell, end), else every set (mesh files, rigid cases).
 std::vector<std::string> wetted_sets(const CaseSpec& c);

@@ -153,7 +153,7 @@ double check_quality(const SurfaceMesh& m, const std::string& topic, const std::
 }  // namespace
 
 void check_fluid_mesh(const SurfaceMesh& m, const std::vector<double>& periods, double gravity,
-                      CheckReport& r, const MeshQualityLimits& limits) {
+                      const GreenFunction& water, CheckReport& r, const MeshQualityLimits& limits) {
   const std::string topic = "fluid mesh";
   if (m.element_count() == 0) {
     r.add(CheckLevel::error, topic, "has no panels");
@@ -236,11 +236,12 @@ void check_fluid_mesh(const SurfaceMesh& m, const std::vector<double>& periods, 
   const double size = check_quality(m, topic, "panels", r, limits);
   if (!periods.empty()) {
     const double t_min = *std::min_element(periods.begin(), periods.end());
-    const double lambda = gravity * t_min * t_min / (2 * std::numbers::pi);
+    const double lambda =
+        2 * std::numbers::pi / water.wavenumber(2 * std::numbers::pi / t_min, gravity);
     const double per_wave = lambda / size;
     const std::string text = "largest panel " + g6(size) + " m, shortest wavelength " + g6(lambda) +
-                             " m (T = " + g6(t_min) + " s, deep water): " + fmt("%.1f", per_wave) +
-                             " panels per wavelength";
+                             " m (T = " + g6(t_min) + " s, " + water.name() +
+                             "): " + fmt("%.1f", per_wave) + " panels per wavelength";
     if (per_wave < limits.min_panels_per_wave)
       r.add(CheckLevel::warning, topic,
             text + ", fewer than " + g6(limits.min_panels_per_wave) +
@@ -421,7 +422,7 @@ CheckReport check_case(const CaseSpec& c) {
   bool fluid_ok = false;
   if (has_fluid) {
     fluid_ok = guarded(r, "fluid mesh", [&] { fluid = build_fluid_mesh(c); });
-    if (fluid_ok) check_fluid_mesh(fluid, c.periods, c.gravity, r);
+    if (fluid_ok) check_fluid_mesh(fluid, c.periods, c.gravity, *case_green_function(c), r);
   } else {
     r.add(CheckLevel::warning, "fluid mesh", "the case has no [fluid]: no hydrodynamics");
   }

@@ -4,7 +4,8 @@
 //                 positive, i.e. normals out of the body), the waterline (no node above z = 0,
 //                 every open edge on z = 0: a closed wetted surface), quality (degenerate panels,
 //                 aspect ratio, quad warp) and the panel size against the shortest wavelength of
-//                 the case's periods (deep water lambda = g T^2 / (2 pi); fewer than 6 panels per
+//                 the case's periods (lambda = 2 pi / k, k of the case's Green function: deep
+//                 water lambda = g T^2 / (2 pi)); fewer than 6 panels per
 //                 wavelength is a warning)
 //   structure     connectivity (one connected shell), element quality, the sets (every element set
 //                 with a section, wetted sets and output-point sets present)
@@ -20,6 +21,7 @@
 
 #include "core/CaseSpec.hpp"
 #include "core/SurfaceMesh.hpp"
+#include "solver/fluid/GreenFunction.hpp"
 
 namespace flexwave {
 
@@ -47,9 +49,11 @@ struct MeshQualityLimits {
 };
 
 // The fluid (wetted) mesh: orientation, waterline, closure, quality, panel size against the
-// shortest wavelength of periods (s) at gravity g (m/s^2); periods may be empty.
+// shortest wavelength 2 pi / k of periods (s) at gravity g (m/s^2), k from the dispersion
+// relation of `water` (the case's Green function); periods may be empty.
 void check_fluid_mesh(const SurfaceMesh& mesh, const std::vector<double>& periods, double gravity,
-                      CheckReport& report, const MeshQualityLimits& limits = {});
+                      const GreenFunction& water, CheckReport& report,
+                      const MeshQualityLimits& limits = {});
 // The structural shell mesh: connectivity, element quality, empty groups.
 void check_structural_mesh(const SurfaceMesh& mesh, CheckReport& report,
                            const MeshQualityLimits& limits = {});

@@ -2,10 +2,22 @@
 
 #include <cctype>
 #include <cstdio>
+#include <numbers>
 
 #include "io/NetcdfWriter.hpp"
+#include "pipeline/CaseModels.hpp"
 
 namespace flexwave {
+namespace {
+
+// Appends period t (s) and its wavenumber from the case's dispersion relation.
+void add_period(HydroDatabase& db, const CaseSpec& c, double t) {
+  db.periods.push_back(t);
+  db.wavenumbers.push_back(
+      case_green_function(c)->wavenumber(2.0 * std::numbers::pi / t, c.gravity));
+}
+
+}  // namespace
 
 HydroDatabase database_of_case(const CaseSpec& c, const DisplacedVolume& dv,
                                const Eigen::Vector3d& centre_of_gravity, int generalized_modes) {
@@ -29,7 +41,8 @@ HydroDatabase database_of_case(const CaseSpec& c, const DisplacedVolume& dv,
     std::snprintf(name, sizeof name, "mode_%02d", j + 7);
     db.mode_names.push_back(name);
   }
-  db.periods = c.periods;
+  db.water_depth = case_green_function(c)->water_depth();
+  for (double t : c.periods) add_period(db, c, t);
   db.headings_deg = c.headings_deg;
   return db;
 }
@@ -96,9 +109,10 @@ HydroDatabase database_of_response(const CaseSpec& c, const ModesOutcome& m,
   HydroDatabase db = database_of_case(c, m.displaced, m.mass.centre_of_gravity, nm - 6);
   db.mode_names.resize(static_cast<std::size_t>(nm));
   db.periods.clear();
+  db.wavenumbers.clear();
   for (const ResponseFrequency& f : r.frequencies) {
     if (!f.solved) continue;
-    db.periods.push_back(f.period);
+    add_period(db, c, f.period);
     db.added_mass.push_back(f.fluid.added_mass);
     db.damping.push_back(f.fluid.damping);
     if (!c.headings_deg.empty()) {

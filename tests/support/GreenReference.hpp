@@ -1,7 +1,7 @@
 // Slow, independent evaluation of the wave part F(X, Y) of the infinite-depth free-surface Green
-// function (definition in solver/fluid/GreenFunction.hpp), for the tests only. Shares no code with
-// the fast evaluation: long double throughout, adaptive Gauss-Kronrod (7, 15) quadrature, and the
-// closed form at X = 0. Accurate to ~1e-13 relative (F) on X in [0, 1e3], Y in [-1e3, 0].
+// function (definition in solver/fluid/DeepWaterKernel.hpp), for the tests only. Shares no code
+// with the fast evaluation: long double throughout, adaptive Gauss-Kronrod (7, 15) quadrature, and
+// the closed form at X = 0. Accurate to ~1e-13 relative (F) on X in [0, 1e3], Y in [-1e3, 0].
 #pragma once
 
 #include <complex>

@@ -10,6 +10,7 @@
 #include "core/generators/BoxGenerator.hpp"
 #include "io/CaseReader.hpp"
 #include "pipeline/CheckCommand.hpp"
+#include "solver/fluid/DeepWaterGreenFunction.hpp"
 #include "support/TestSupport.hpp"
 
 namespace flexwave {
@@ -35,10 +36,11 @@ SurfaceMesh box_surface(double size = 11.25) {
 
 const std::vector<double> kPeriods{8.0, 18.0};  // lambda(8 s) = 99.9 m: 8.9 panels of 11.25 m
 constexpr double kG = 9.80665;
+const DeepWaterGreenFunction kDeep;
 
 TEST(CheckFluidMesh, TheGeneratedBoxPasses) {
   CheckReport r;
-  check_fluid_mesh(box_surface(), kPeriods, kG, r);
+  check_fluid_mesh(box_surface(), kPeriods, kG, kDeep, r);
   EXPECT_TRUE(r.passed()) << r.text();
   EXPECT_EQ(r.count(CheckLevel::warning), 0) << r.text();
   // The enclosed volume is the box's, the waterline its perimeter.
@@ -47,7 +49,7 @@ TEST(CheckFluidMesh, TheGeneratedBoxPasses) {
   EXPECT_THAT(items(r, CheckLevel::info), HasSubstr("8.9 panels per wavelength"));
   // The seed's shortest period, 6 s: lambda = 56.2 m, 5.0 panels of 11.25 m per wavelength.
   CheckReport six;
-  check_fluid_mesh(box_surface(), {6.0}, kG, six);
+  check_fluid_mesh(box_surface(), {6.0}, kG, kDeep, six);
   EXPECT_TRUE(six.passed());
   EXPECT_THAT(items(six, CheckLevel::warning), HasSubstr("5.0 panels per wavelength"));
 }
@@ -56,7 +58,7 @@ TEST(CheckFluidMesh, OneFlippedPanel) {
   SurfaceMesh m = box_surface();
   std::reverse(m.elements[7].nodes.begin(), m.elements[7].nodes.begin() + 4);
   CheckReport r;
-  check_fluid_mesh(m, kPeriods, kG, r);
+  check_fluid_mesh(m, kPeriods, kG, kDeep, r);
   EXPECT_FALSE(r.passed());
   EXPECT_THAT(items(r, CheckLevel::error), HasSubstr("4 edges shared by panels of opposite "
                                                      "orientation, the first at element"));
@@ -66,7 +68,7 @@ TEST(CheckFluidMesh, AllNormalsInward) {
   SurfaceMesh m = box_surface();
   for (MeshElement& e : m.elements) std::reverse(e.nodes.begin(), e.nodes.begin() + 4);
   CheckReport r;
-  check_fluid_mesh(m, kPeriods, kG, r);
+  check_fluid_mesh(m, kPeriods, kG, kDeep, r);
   EXPECT_THAT(items(r, CheckLevel::error), HasSubstr("the normals point into the body"));
   EXPECT_THAT(items(r, CheckLevel::error), testing::Not(HasSubstr("opposite orientation")));
 }
@@ -81,7 +83,7 @@ TEST(CheckFluidMesh, AHoleBelowTheWaterline) {
   ASSERT_NE(it, m.elements.end());
   m.elements.erase(it);
   CheckReport r;
-  check_fluid_mesh(m, kPeriods, kG, r);
+  check_fluid_mesh(m, kPeriods, kG, kDeep, r);
   EXPECT_THAT(items(r, CheckLevel::error), HasSubstr("open edges below the waterline"));
 }
 
@@ -89,7 +91,7 @@ TEST(CheckFluidMesh, PanelsAboveTheWater) {
   SurfaceMesh m = box_surface();
   m.nodes.col(2).array() += 5.0;
   CheckReport r;
-  check_fluid_mesh(m, kPeriods, kG, r);
+  check_fluid_mesh(m, kPeriods, kG, kDeep, r);
   EXPECT_THAT(items(r, CheckLevel::error), HasSubstr("nodes above the still-water plane"));
   // The rim is now at z = 5: its edges are open edges off the waterline.
   EXPECT_THAT(items(r, CheckLevel::error), HasSubstr("open edges below the waterline"));
@@ -102,21 +104,23 @@ TEST(CheckFluidMesh, DegenerateAndStretchedPanels) {
   m.nodes.row(e.nodes[2]) = m.nodes.row(e.nodes[1]);
   m.nodes.row(e.nodes[3]) = m.nodes.row(e.nodes[0]);
   CheckReport r;
-  check_fluid_mesh(m, kPeriods, kG, r);
+  check_fluid_mesh(m, kPeriods, kG, kDeep, r);
   EXPECT_THAT(items(r, CheckLevel::error), HasSubstr("degenerate panels (zero area)"));
   // A thin strip: a box mesh squeezed 40 times along x.
   SurfaceMesh thin = box_surface();
   thin.nodes.col(0) /= 40.0;
   CheckReport t;
-  check_fluid_mesh(thin, kPeriods, kG, t);
+  check_fluid_mesh(thin, kPeriods, kG, kDeep, t);
   EXPECT_THAT(items(t, CheckLevel::warning), HasSubstr("with aspect ratio above 10"));
 }
 
 TEST(CheckFluidMesh, TooFewPanelsPerWavelength) {
   CheckReport r;
-  check_fluid_mesh(box_surface(22.5), {3.0}, kG, r);  // lambda 14 m, panels 22.5 m
+  check_fluid_mesh(box_surface(22.5), {3.0}, kG, kDeep, r);  // lambda 14 m, panels 22.5 m
   EXPECT_TRUE(r.passed());
   EXPECT_THAT(items(r, CheckLevel::warning), HasSubstr("panels per wavelength, fewer than 6"));
+  EXPECT_THAT(items(r, CheckLevel::warning),
+              HasSubstr("shortest wavelength 14.047 m (T = 3 s, deep water)"));
 }
 
 TEST(CheckStructuralMesh, TwoUnconnectedParts) {

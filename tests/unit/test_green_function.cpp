@@ -1,4 +1,4 @@
-// Wave part of the infinite-depth free-surface Green function (solver/fluid/GreenFunction.hpp):
+// Wave part of the infinite-depth free-surface Green function (solver/fluid/DeepWaterKernel.hpp):
 // the fast evaluation against the independent long-double evaluation of
 // tests/support/GreenReference.cpp on a dense grid of the quarter plane, against four published
 // points of the full G (gdeepseries test data, Shan & Wu 2018), against finite differences, and
@@ -18,7 +18,7 @@
 
 #include <Eigen/Geometry>
 
-#include "solver/fluid/GreenFunction.hpp"
+#include "solver/fluid/DeepWaterKernel.hpp"
 #include "support/GreenReference.hpp"
 #include "support/TestSupport.hpp"
 

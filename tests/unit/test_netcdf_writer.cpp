@@ -28,6 +28,8 @@ flexwave::HydroDatabase sample(int n) {
   db.mode_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (int j = 6; j < n; ++j) db.mode_names.push_back("mode_0" + std::to_string(j + 1));
   db.periods = {12.0, 5.0, 8.0};
+  // Not omega^2 / g (deep water: 0.0280, 0.161, 0.0629 1/m): the writer writes what it is given.
+  db.wavenumbers = {0.0301, 0.1702, 0.0703};
   db.headings_deg = {0.0, 90.0, 180.0};
   for (std::size_t k = 0; k < db.periods.size(); ++k) {
     db.added_mass.push_back(Eigen::MatrixXd::NullaryExpr(n, n, [&] { return 1e5 * u(gen); }));
@@ -164,7 +166,11 @@ TEST(NetcdfWriter, CapytaineLayoutReadBackWithLibnetcdf) {
   const std::vector<double> beta = f.doubles("wave_direction");
   EXPECT_NEAR(beta[1], kPi / 2, 1e-15);
   EXPECT_NEAR(beta[2], kPi, 1e-15);
-  EXPECT_NEAR(f.doubles("wavenumber")[0], w[0] * w[0] / 9.80665, 1e-15);
+  const std::vector<double> kw = f.doubles("wavenumber"), lambda = f.doubles("wavelength");
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(kw[k], db.wavenumbers[src[k]]);
+    EXPECT_NEAR(lambda[k], 2 * kPi / db.wavenumbers[src[k]], 1e-12);
+  }
 
   // Values: added_mass[k][j][i] = A_ij; forces [part][k][h][i], not conjugated.
   const std::vector<double> a = f.doubles("added_mass"), b = f.doubles("radiation_damping");
@@ -219,4 +225,19 @@ TEST(NetcdfWriter, UnwritablePathIsAClearError) {
       flexwave::test::input_error_of([&] { flexwave::write_netcdf(db, dir / "taken.nc"); });
   EXPECT_NE(msg.find("taken.nc"), std::string::npos) << msg;
   EXPECT_NE(msg.find("NetCDF"), std::string::npos) << msg;
+}
+
+TEST(NetcdfWriter, NeedsTheWavenumbers) {
+  flexwave::HydroDatabase db = sample(6);
+  const auto dir = flexwave::test::fresh_temp_dir("netcdf_no_k");
+  db.wavenumbers.clear();
+  EXPECT_NE(flexwave::test::input_error_of([&] {
+              flexwave::write_netcdf(db, dir / "a.nc");
+            }).find("no wavenumbers"),
+            std::string::npos);
+  db.wavenumbers = {0.03, 0.17};  // two for three periods
+  EXPECT_NE(flexwave::test::input_error_of([&] {
+              flexwave::write_netcdf(db, dir / "a.nc");
+            }).find("2 wavenumbers for 3 periods"),
+            std::string::npos);
 }

@@ -17,8 +17,9 @@
 
 #include "core/generators/BoxGenerator.hpp"
 #include "core/generators/HemisphereGenerator.hpp"
+#include "solver/fluid/DeepWaterGreenFunction.hpp"
+#include "solver/fluid/DeepWaterKernel.hpp"
 #include "solver/fluid/FarField.hpp"
-#include "solver/fluid/GreenFunction.hpp"
 #include "solver/fluid/InteriorLid.hpp"
 #include "solver/fluid/PanelSolver.hpp"
 #include "support/TestSupport.hpp"
@@ -28,6 +29,24 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRho = 1000.0, kG = 9.81;
 constexpr int kDirections = 72;
+
+// dphi_I/dn = K phi_I (n_z + i (n_x cos beta + n_y sin beta)) at the centroids: the deep-water
+// incident wave's normal derivative from its panel values, written independently of PanelSolver.
+Eigen::MatrixXcd deep_water_incident_normal_derivative(const flexwave::PanelMesh& mesh,
+                                                       const Eigen::MatrixXcd& incident_potential,
+                                                       double k,
+                                                       const std::vector<double>& headings) {
+  const std::complex<double> i1(0.0, 1.0);
+  Eigen::MatrixXcd d(mesh.panel_count(), incident_potential.cols());
+  for (Eigen::Index h = 0; h < d.cols(); ++h)
+    for (int p = 0; p < mesh.panel_count(); ++p) {
+      const Eigen::Vector3d& nv = mesh.panels[static_cast<std::size_t>(p)].normal;
+      const double cb = std::cos(headings[static_cast<std::size_t>(h)]),
+                   sb = std::sin(headings[static_cast<std::size_t>(h)]);
+      d(p, h) = incident_potential(p, h) * k * (nv.z() + i1 * (nv.x() * cb + nv.y() * sb));
+    }
+  return d;
+}
 
 flexwave::PanelOptions options() {
   flexwave::PanelOptions o;
@@ -87,9 +106,9 @@ double hemisphere_far_vs_near(bool lid, double max_asserted_ka) {
     const flexwave::LidSources lid_sources{solver.lid_panels(), r.lid_radiation_potential,
                                            solver.options().lid_coupling};
     const Eigen::MatrixXd bf = flexwave::far_field_damping(
-        solver.mesh(), r.radiation_potential, normals, lid_sources, omega, r.k, kRho, kDirections);
+        solver.mesh(), r.radiation_potential, normals, lid_sources, *r.green, kRho, kDirections);
     const Eigen::MatrixXd bf_body = flexwave::far_field_damping(
-        solver.mesh(), r.radiation_potential, normals, omega, r.k, kRho, kDirections);
+        solver.mesh(), r.radiation_potential, normals, *r.green, kRho, kDirections);
     const double s = 1.0 / (mass * omega);
     const double e1 = flexwave::test::relative_error(bf(0, 0), r.damping(0, 0));
     const double e3 = flexwave::test::relative_error(bf(2, 2), r.damping(2, 2));
@@ -145,20 +164,19 @@ TEST(FarFieldDamping, ShearedBoxAllModesAndCoupledPairs) {
     // The incident wave's Kochin function over the body vanishes (phi_I and e^{Kz - iK(...)} are
     // both regular inside and satisfy the same free-surface condition on the waterplane): to the
     // panel rule's error, measured against the scattered wave's.
-    const Eigen::MatrixXcd dphi_i =
-        flexwave::incident_normal_derivative(solver.mesh(), r.incident_potential, r.k, headings);
+    const Eigen::MatrixXcd& dphi_i = r.incident_normal_derivative;
     const std::vector<double> dirs = flexwave::kochin_directions(36);
     const double h_i =
-        flexwave::kochin_functions(solver.mesh(), r.incident_potential, dphi_i, r.k, dirs)
+        flexwave::kochin_functions(solver.mesh(), r.incident_potential, dphi_i, *r.green, dirs)
             .cwiseAbs()
             .maxCoeff();
     const double h_s =
-        flexwave::kochin_functions(solver.mesh(), r.scattered_potential, -dphi_i, r.k, dirs)
+        flexwave::kochin_functions(solver.mesh(), r.scattered_potential, -dphi_i, *r.green, dirs)
             .cwiseAbs()
             .maxCoeff();
     worst_incident = std::max(worst_incident, h_i / h_s);
     const Eigen::MatrixXd bf = flexwave::far_field_damping(solver.mesh(), r.radiation_potential,
-                                                           normals, omega, r.k, kRho, kDirections);
+                                                           normals, *r.green, kRho, kDirections);
     const Eigen::MatrixXd& b = r.damping;
     double w = 0;
     int wi = 0, wj = 0;
@@ -197,7 +215,9 @@ TEST(FarFieldDamping, KochinFunctionOfAPointSource) {
   // (asserted: the error falls by more than 3 from 24 x 12 to 48 x 24 panels).
   const Eigen::Vector3d xi0(0.15, -0.1, -0.4);
   const std::vector<double> dirs = flexwave::kochin_directions(24);
-  auto error = [&](const flexwave::PanelMesh& mesh, double k, flexwave::KochinRule rule) {
+  auto error = [&](const flexwave::PanelMesh& mesh, double ka, flexwave::KochinRule rule) {
+    const auto green = flexwave::DeepWaterGreenFunction().at_frequency(std::sqrt(ka * kG), kG);
+    const double k = green->wavenumber();
     const int n = mesh.panel_count();
     Eigen::MatrixXcd phi(n, 1), v(n, 1);
     for (int p = 0; p < n; ++p) {
@@ -211,7 +231,7 @@ TEST(FarFieldDamping, KochinFunctionOfAPointSource) {
           w.gradient;
       v(p, 0) = pg.normal.cast<std::complex<double>>().dot(grad);  // dot conjugates its left side
     }
-    const Eigen::MatrixXcd h = flexwave::kochin_functions(mesh, phi, v, k, dirs, rule);
+    const Eigen::MatrixXcd h = flexwave::kochin_functions(mesh, phi, v, *green, dirs, rule);
     double e = 0;
     for (std::size_t m = 0; m < dirs.size(); ++m) {
       const std::complex<double> exact =
@@ -237,7 +257,7 @@ TEST(FarFieldDamping, KochinFunctionOfAPointSource) {
 
 TEST(FarFieldDamping, HaskindFromKochinIsTheHaskindSum) {
   // X_j(b) = -rho g H_j(b + pi) is PanelSolver's Haskind sum term by term (a check of the sign
-  // conventions of H); and PanelSolver's Haskind sum rebuilt with incident_normal_derivative.
+  // conventions of H); and PanelSolver's Haskind sum rebuilt with the deep-water dphi_I/dn.
   const flexwave::PanelSolver solver = hemisphere_solver(true);
   const flexwave::PanelMesh& mesh = solver.mesh();
   const Eigen::MatrixXd normals = solver.rigid_mode_normals(Eigen::Vector3d(0.1, -0.2, 0.0));
@@ -245,11 +265,11 @@ TEST(FarFieldDamping, HaskindFromKochinIsTheHaskindSum) {
   const double omega = std::sqrt(1.0 * kG);
   const auto r = solver.solve(omega, normals, headings);
   const Eigen::MatrixXcd x =
-      flexwave::haskind_from_kochin(mesh, r.radiation_potential, normals, r.k, kRho, kG, headings);
+      flexwave::haskind_from_kochin(mesh, r.radiation_potential, normals, *r.green, kRho, headings);
   const double scale = r.excitation_haskind.cwiseAbs().maxCoeff();
   const double diff = (x - r.excitation_haskind).cwiseAbs().maxCoeff() / scale;
   const Eigen::MatrixXcd dphi_i =
-      flexwave::incident_normal_derivative(mesh, r.incident_potential, r.k, headings);
+      deep_water_incident_normal_derivative(mesh, r.incident_potential, r.k, headings);
   const Eigen::VectorXd area = mesh.areas();
   const std::complex<double> i1(0.0, 1.0);
   const Eigen::MatrixXcd x_rebuilt =

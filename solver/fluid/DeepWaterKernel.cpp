@@ -1,6 +1,6 @@
 // Fast evaluation of the wave part F(X, Y) of the infinite-depth free-surface Green function.
 //
-// Notation (see GreenFunction.hpp): X = K R >= 0, Y = K v <= 0, a = -Y, r = sqrt(X^2 + Y^2),
+// Notation (see DeepWaterKernel.hpp): X = K R >= 0, Y = K v <= 0, a = -Y, r = sqrt(X^2 + Y^2),
 //   F(X, Y) = 2 I(X, Y) + 2 pi i e^Y J0(X),   I(X, Y) = PV int_0^inf e^{t Y} J0(t X) / (t - 1) dt.
 // Exact relations used everywhere:
 //   dI/dY = I + 1/r  (differentiate under the integral; int_0^inf e^{tY} J0(tX) dt = 1/r), hence
@@ -41,7 +41,7 @@
 //   small: X = 5.52, a zero of J0) / 8.4e-9;  far field 9.5e-12 / 1.8e-9.
 // Cost (bench/bench_green.cpp, AMD EPYC, GCC 12 -O3, AVX-512 clone): 57-94 ns per call of
 // wave_green (value + gradient) depending on the region.
-#include "solver/fluid/GreenFunction.hpp"
+#include "solver/fluid/DeepWaterKernel.hpp"
 
 #include <array>
 #include <bit>
