@@ -16,10 +16,13 @@
 //   DeepWaterGreenFunction           infinite depth, g dphi/dz = omega^2 phi on z = 0: image
 //                                    +1/r1 in z = 0, k = omega^2 / g, Z = e^{k z} (Wehausen &
 //                                    Laitone 1960; Newman 1985)
-// The infinite- and zero-frequency limits (phi = 0 on z = 0: image -1/r1; dphi/dz = 0: image
-// +1/r1; neither has a wave part) and finite depth (F. John 1950, Comm. Pure Appl. Math. 3:45:
-// images in z = 0 and z = -h, the eigenfunction series with the imaginary roots of the dispersion
-// relation, Z = cosh k(z + h) / cosh k h, c_B from the group velocity) fit the same interface. PanelSolver's interior lid needs a finite free-surface
+//   InfiniteFrequencyGreenFunction   the limit omega -> infinity of that condition (divided by
+//                                    omega^2), phi = 0 on z = 0: image -1/r1, no wave part, no
+//                                    damping: the added mass A(inf)
+// The zero-frequency limit (dphi/dz = 0: image +1/r1, no wave part) and finite depth (F. John
+// 1950, Comm. Pure Appl. Math. 3:45: images in z = 0 and z = -h, the eigenfunction series with
+// the imaginary roots of the dispersion relation, Z = cosh k(z + h) / cosh k h, c_B from the group
+// velocity) fit the same interface. PanelSolver's interior lid needs a finite free-surface
 // parameter nu (its columns are nu S, from dG/dzeta = nu G on zeta = 0); neither limit needs a
 // lid (no irregular frequencies: the interior problem has phi = 0 on the body and phi = 0 or
 // dphi/dz = 0 on the waterplane, uniquely solvable).
@@ -35,7 +38,8 @@
 //   src/pipeline/CaseModels.cpp
 //       case_green_function, where a case selects it (and the case schema, for a new key)
 // PanelSolver, FarField, the writers (through HydroDatabase::water_depth and wavenumbers) and the
-// mesh check (CheckCommand) take it as it is.
+// mesh check (CheckCommand) take it as it is. InfiniteFrequencyGreenFunction was added so: its
+// commit changes the first three rows only (no case selects it yet).
 #pragma once
 
 #include <memory>
