@@ -98,7 +98,7 @@ Coordinates coordinates(const HydroDatabase& db, int n) {
             [&](std::size_t a, std::size_t b) { return db.periods[a] > db.periods[b]; });
   for (std::size_t k : co.order) {
     const double w = 2.0 * kPi / db.periods[k];
-    const double kw = w * w / db.gravity;  // deep water (the only depth we solve)
+    const double kw = db.wavenumbers[k];
     co.omega.push_back(w);
     co.period.push_back(db.periods[k]);
     co.wavenumber.push_back(kw);
@@ -268,6 +268,9 @@ void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path,
     throw InputError(path.string(),
                      "the database has headings but no pressure or Froude-Krylov "
                      "exciting forces (Capytaine's layout needs both)");
+  if (db.wavenumbers.size() != nf)
+    throw InputError(path.string(),
+                     "the database has no wavenumbers (Capytaine's layout has them)");
   std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
   const std::filesystem::path tmp = path.string() + ".tmp";
   const Coordinates co = coordinates(db, n);
