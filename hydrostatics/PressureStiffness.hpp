@@ -1,5 +1,5 @@
 // The external-pressure part K^p of the hydrostatic stiffness of a flexible floating shell
-// structure (docs/MISSION.md step 5; Huang 2004 eq. (6.14); Huang & Riggs 2000, Marine Structures
+// structure (docs/ARCHITECTURE.md step 5; Huang 2004 eq. (6.14); Huang & Riggs 2000, Marine Structures
 // 13:91; docs/HYDROSTATICS.md), per wetted triangle of the shell model and assembled over its
 // structural dofs, and its projection C^p = Psi^T K^p Psi onto a set of modes.
 //

@@ -1,4 +1,4 @@
-// Abaqus/CalculiX .inp subset (io/StructuralModelReader.hpp; ../shared/docs/FORMATS.md section 3).
+// Abaqus/CalculiX .inp subset (io/StructuralModelReader.hpp; docs/FORMATS.md section 3).
 #include <algorithm>
 #include <fstream>
 #include <optional>

@@ -1,5 +1,5 @@
 // Reads a surface mesh file (fluid panels or a structural shell mesh), choosing the reader by
-// content where extensions clash (../shared/docs/FORMATS.md section 0.4 and 2):
+// content where extensions clash (docs/FORMATS.md section 0.4 and 2):
 //   WAMIT .gdf        title; ULEN GRAV; ISX ISY; NPAN; 4 vertices per panel (a triangle repeats
 //                     one). ISX = 1 / ISY = 1: only the half x >= 0 / y >= 0 is given; it is
 //                     mirrored about x = 0 / y = 0 to the full body. Vertices are dimensional:

@@ -1,4 +1,4 @@
-// Nastran bulk data subset (io/StructuralModelReader.hpp; ../shared/docs/FORMATS.md section 3).
+// Nastran bulk data subset (io/StructuralModelReader.hpp; docs/FORMATS.md section 3).
 // Field layouts: MSC Nastran Quick Reference Guide, "Bulk Data Entry Format" and the GRID, CTRIA3,
 // CQUAD4, PSHELL, MAT1 and CONM2 entries.
 #include <algorithm>

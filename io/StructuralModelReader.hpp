@@ -1,4 +1,4 @@
-// Reads a shell finite-element model (../shared/docs/FORMATS.md section 3): the mesh with one
+// Reads a shell finite-element model (docs/FORMATS.md section 3): the mesh with one
 // group per element set that carries a section, the sections and materials of the sets, and the
 // point masses. Chosen by content: an Abaqus/CalculiX deck starts with a *KEYWORD line, Nastran
 // bulk data has BEGIN BULK or GRID/CQUAD4/... cards.

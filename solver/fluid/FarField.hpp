@@ -1,4 +1,4 @@
-// Far field of the panel solutions (docs/MISSION.md step 3, issue 3 "damping from the far-field
+// Far field of the panel solutions (docs/ARCHITECTURE.md step 3, issue 3 "damping from the far-field
 // energy flux as a check"): the Kochin function of a radiation or diffraction potential from its
 // panel values, the radiation damping from the energy flux of the radiated waves, and the Haskind
 // exciting force read off the Kochin function.

@@ -1,4 +1,4 @@
-// Linear potential flow around a floating body (docs/MISSION.md step 3): constant-strength flat
+// Linear potential flow around a floating body (docs/ARCHITECTURE.md step 3): constant-strength flat
 // panels, the free-surface Green function G = 1/r + sum_m s_m / r_m + G_w of
 // PanelOptions::green_function (GreenFunction.hpp; deep water by default), and the potential
 // (Green's second identity) formulation, collocated at the panel centroids:

@@ -1,4 +1,4 @@
-// Dry modal analysis of a free-free shell structure (docs/MISSION.md step 1):
+// Dry modal analysis of a free-free shell structure (docs/ARCHITECTURE.md step 1):
 // K phi = omega^2 M phi with Spectra (regular-inverse Lanczos on the SPD pencil K - sigma M,
 // sigma < 0, CHOLMOD factorisation), robust to a singular M (massless plates, drilling dofs).
 // The six near-zero pairs are replaced by the canonical rigid modes about the origin; the flexible

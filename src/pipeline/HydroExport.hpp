@@ -1,5 +1,5 @@
 // The hydrodynamic database of a stage in the ecosystem's formats (docs FORMATS.md,
-// docs/OUTPUTS.md): WAMIT files (io/WamitWriter.hpp) and Capytaine-layout NetCDF
+// docs/EXCHANGE_FORMATS.md): WAMIT files (io/WamitWriter.hpp) and Capytaine-layout NetCDF
 // (io/NetcdfWriter.hpp).
 //  * `flexwave hydro`: out/<case>/hydro/wamit/<case>.{out,1,2,3,4,hst,mmx,cfg} and
 //    out/<case>/hydro/<case>.nc, the six rigid modes;

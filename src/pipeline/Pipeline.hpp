@@ -1,5 +1,6 @@
-// The stages in order (the only place that knows them all). Today: the dry modal analysis
-// (docs/MISSION.md step 1); the fluid, transfer, hydrostatics and response stages join here.
+// The stages in order (the only place that knows them all; docs/ARCHITECTURE.md): the dry modes,
+// the mode transfer, the hydrostatic stiffness, the fluid solution, pressure transfer and
+// response per period, the images and the exchange files.
 #pragma once
 
 #include <filesystem>

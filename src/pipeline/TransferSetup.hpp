@@ -1,4 +1,4 @@
-// The two transfers of the hydroelastic pipeline (Huang 2004 ch. 3; docs/MISSION.md steps 2 and
+// The two transfers of the hydroelastic pipeline (Huang 2004 ch. 3; docs/ARCHITECTURE.md steps 2 and
 // 4), built once per case: the dry modes from the structure's wetted nodes to the fluid panels
 // (pure smoothing, displacement settings of [smoothing]) and the pressure fields from the fluid
 // panels back to the structure's wetted elements (the [smoothing] method, LF-S by default).
