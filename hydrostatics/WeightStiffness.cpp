@@ -63,27 +63,6 @@ Mat18 weight_element(const Eigen::Matrix3d& xyz, const ShellSection& s, double g
 
 }  // namespace
 
-SparseMatrix assemble_weight_stiffness(const ShellModel& model, double gravity) {
-  if (!(gravity > 0.0)) throw InputError("weight stiffness", "gravity must be > 0 (m/s^2)");
-  std::vector<Eigen::Triplet<double>> trip;
-  for_each_triangle(model, [&](const std::array<int, 3>& nodes, const Eigen::Matrix3d& xyz,
-                               const ShellSection& s) {
-    if (s.density * s.thickness == 0.0) return;
-    const Mat18 w = weight_element(xyz, s, gravity);
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        for (int i = 0; i < 6; ++i)
-          for (int j = 0; j < 6; ++j) {
-            const double v = w(6 * a + i, 6 * b + j);
-            if (v != 0.0)
-              trip.emplace_back(6 * nodes[static_cast<std::size_t>(a)] + i,
-                                6 * nodes[static_cast<std::size_t>(b)] + j, v);
-          }
-  });
-  SparseMatrix w(model.dof_count(), model.dof_count());
-  w.setFromTriplets(trip.begin(), trip.end());
-  return w;
-}
 
 Eigen::MatrixXd modal_weight_stiffness(const ShellModel& model, const Eigen::MatrixXd& shapes,
                                        double gravity) {

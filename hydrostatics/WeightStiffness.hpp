@@ -29,11 +29,9 @@
 
 namespace flexwave {
 
-// Riggs's weight term W over the model's dofs (every element set; a massless set adds nothing),
-// row = test dof, N/m and N/rad. Unsymmetric.
-SparseMatrix assemble_weight_stiffness(const ShellModel& model, double gravity);
-
-// W projected on the shapes (n_dof x n_modes): n_modes x n_modes, row = test mode.
+// Riggs's weight term W (every element set; a massless set adds nothing; unsymmetric, row = test
+// dof, N/m and N/rad) projected on the shapes (n_dof x n_modes): n_modes x n_modes, row = test
+// mode. on the shapes (n_dof x n_modes): n_modes x n_modes, row = test mode.
 Eigen::MatrixXd modal_weight_stiffness(const ShellModel& model, const Eigen::MatrixXd& shapes,
                                        double gravity);
 

@@ -78,7 +78,6 @@ std::vector<int> merge_coincident_nodes(const Eigen::MatrixX3d& nodes, double to
 
 }  // namespace
 
-std::string PanelMesh::panel_label(int i) const { return label(surface, source_name, i); }
 
 PanelMesh make_panel_mesh(const SurfaceMesh& wetted, const std::string& source_name) {
   PanelMesh mesh;

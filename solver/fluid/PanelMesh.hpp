@@ -36,8 +36,6 @@ struct PanelMesh {
   Eigen::MatrixX3d centroids() const;
   Eigen::MatrixX3d normals() const;
   Eigen::VectorXd areas() const;
-  // "mesh.gdf, panel 12 (group bottom)": 1-based panel index, for messages.
-  std::string panel_label(int i) const;
 };
 
 // Builds the panels of `wetted` and checks them; source_name names the mesh in the messages.

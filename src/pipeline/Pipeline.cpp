@@ -31,13 +31,6 @@ CaseSpec load_case(const std::filesystem::path& path) {
   return read_case(path);
 }
 
-std::string case_text(const std::filesystem::path& path) {
-  if (path.empty()) return default_case_toml();
-  std::ifstream in(std::filesystem::is_directory(path) ? path / "case.toml" : path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 ResponseOutcome solve_response(const CaseSpec& c, const ModesOutcome& m,
                                const std::filesystem::path& dir, Log& log,

@@ -23,8 +23,6 @@ std::filesystem::path output_directory(const CaseSpec& c, const RunOptions& opt)
 
 // Loads a case: a directory or .toml file; an empty path means the embedded default case.
 CaseSpec load_case(const std::filesystem::path& path);
-// The TOML text of a case (for writing the effective settings next to the results).
-std::string case_text(const std::filesystem::path& path);
 
 // `flexwave modes`: stage 1 only. `flexwave run`: every stage that exists. Both write
 // summary.json and print a short summary. Return the process exit code (0 ok, 1 a check failed).

@@ -10,12 +10,16 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 namespace flexwave {
 namespace {
 
 // The box case with its [render] table replaced by `render`.
 CaseSpec box_with(const std::string& render) {
-  std::string text = case_text(test::source_dir() / "cases/box");
+  std::ifstream in(test::source_dir() / "cases/box/case.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text = text.substr(0, text.find("\n[render]") + 1) + render;
   return parse_case(text, "case.toml", test::source_dir() / "cases/box");
 }

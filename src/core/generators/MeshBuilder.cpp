@@ -59,10 +59,6 @@ void MeshBuilder::add_quad(int a, int b, int c, int d, int group) {
   add_element(out, group);
 }
 
-void MeshBuilder::add_triangle(int a, int b, int c, int group) {
-  add_element({a, b, c, -1}, group);
-}
-
 void MeshBuilder::add_element(const std::array<int, 4>& nodes, int group) {
   const int count = nodes[3] < 0 ? 3 : 4;
   for (int i = 0; i < count; ++i)

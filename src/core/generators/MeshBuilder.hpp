@@ -29,7 +29,6 @@ class MeshBuilder {
   // nodes are removed: three distinct nodes give a triangle, fewer give nothing (a fully collapsed
   // cell of a degenerate patch). Throws std::logic_error on a twisted or zero-area element (a bug).
   void add_quad(int a, int b, int c, int d, int group);
-  void add_triangle(int a, int b, int c, int group);
 
   SurfaceMesh finish() &&;
 
