@@ -268,7 +268,7 @@ void write_netcdf(const HydroDatabase& db, const std::filesystem::path& path,
     throw InputError(path.string(),
                      "the database has headings but no pressure or Froude-Krylov "
                      "exciting forces (Capytaine's layout needs both)");
-  if (db.wavenumbers.size() != nf)
+  if (db.wavenumbers.size() != db.periods.size())
     throw InputError(path.string(),
                      "the database has no wavenumbers (Capytaine's layout has them)");
   std::filesystem::create_directories(path.parent_path().empty() ? "." : path.parent_path());
