@@ -12,7 +12,7 @@
 //   grad_x G_w  = (radial (x - xi), radial (y - eta), dG_w/dz),
 //   grad_xi G_w = (-radial (x - xi), -radial (y - eta), dG_w/dzeta),   radial = (1/R) dG_w/dR,
 //
-// and reciprocal, G_w(x, xi) = G_w(xi, x) (Wehausen & Laitone 1960, section 13).
+// and reciprocal, G_w(x, xi) = G_w(xi, x) (Green's theorem; Wehausen & Laitone 1960).
 //
 // The propagating waves: wavenumber k (1/m) from the dispersion relation of the free-surface
 // condition dphi/dz = nu phi on z = 0, nu = omega^2 / g; vertical profile Z(z), Z(0) = 1 (deep
@@ -23,9 +23,12 @@
 //
 // Far field (FarField.hpp): the Kochin function H(beta) = int (V - phi d/dn) E dS with
 // E = Z(z) e^{-i k (x cos beta + y sin beta)}; exciting force X(beta) = -rho g H(beta + pi);
-// radiation damping B = (rho omega c_B / (4 pi)) Re int H_i conj(H_j) dbeta with c_B = k g / (2
-// omega C_g), C_g the group velocity (Newman 1977, chapter 6: B_jj = k / (8 pi rho g C_g) int
-// |X_j|^2 dbeta); in deep water C_g = g / (2 omega) and c_B = k.
+// radiation damping B = (rho omega c_B / (4 pi)) Re int H_i conj(H_j) dbeta with
+//
+//   c_B = k g / (2 omega C_g),   C_g the group velocity
+//
+// (Newman 1977, chapter 6: B_jj = k / (8 pi rho g C_g) int |X_j|^2 dbeta); in deep water
+// C_g = g / (2 omega) and c_B = k.
 //
 // Thread-safe: every method is const and may be called from many threads at once.
 #pragma once
