@@ -110,7 +110,7 @@ TEST(CaseSchema, CodeDefaultsAreTheSchemaDefaults) {
             default_number("smoothing", "energy_rank_tolerance"));
   EXPECT_EQ(c.smoothing.energy_patch_elements,
             std::get<int>(case_key("smoothing", "energy_patch_elements").default_value));
-  EXPECT_EQ(c.smoothing.method,
+  EXPECT_EQ(case_name(c.smoothing.method),
             std::get<std::string>(case_key("smoothing", "method").default_value));
   EXPECT_EQ(c.hydrostatics.formulation,
             std::get<std::string>(case_key("hydrostatics", "formulation").default_value));
