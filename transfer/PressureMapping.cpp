@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 #include "core/Error.hpp"
 #include "transfer/GffMapping.hpp"
@@ -83,7 +82,8 @@ std::unique_ptr<PressureMapping> make_pressure_mapping(PressureMethod method, Sm
       return std::make_unique<LfsMapping>(std::move(mesh), std::move(fluid), std::move(structure),
                                           options);
   }
-  throw std::logic_error("make_pressure_mapping: a PressureMethod without a class");
+  throw InternalError(__FILE__, __LINE__, "make_pressure_mapping(method)",
+                      "a PressureMethod without a class");
 }
 
 }  // namespace flexwave

@@ -22,17 +22,18 @@
 // forces are F_i = int psi_i . n p dGamma on either mesh.
 //
 // To add a method: its enumerator and its names (case file, reports) in
-// src/core/PressureMethod.{hpp,cpp}, from which the case reader's allowed values and the methods
-// that `flexwave transfer` compares come; its class in transfer/<Name>Mapping.{hpp,cpp}, derived
-// from SmoothedPressureMapping (which locates the points, builds the loads, solves and applies:
-// the class adds its terms to K or to the right-hand side, factorises and gives dofs()) or, for a
-// map that does not smooth, from PressureMapping itself (complete_result finishes its result);
-// its case in make_pressure_mapping (transfer/PressureMapping.cpp); a test in
-// tests/unit/test_pressure_transfer.cpp; its name in the `[smoothing] method` row of
-// docs/CASE_FORMAT.md and in the `print-defaults` comment (src/pipeline/CheckCommand.cpp). Options
-// of its own go into PressureMappingOptions (with validate()) and, if a case sets them, into
-// src/core/CaseSpec.hpp, io/CaseReader.cpp and src/pipeline/TransferSetup.cpp; summary fields
-// into PressureMappingSummary (and text()). Nothing else in src/pipeline changes.
+// src/core/PressureMethod.{hpp,cpp}, from which the case schema's allowed values of
+// `[smoothing] method` (io/CaseSchema.cpp: the reader, `print-defaults`, the effective settings)
+// and the methods that `flexwave transfer` compares come; its class in
+// transfer/<Name>Mapping.{hpp,cpp}, derived from SmoothedPressureMapping (which locates the points,
+// builds the loads, solves and applies: the class adds its terms to K or to the right-hand side,
+// factorises and gives dofs()) or, for a map that does not smooth, from PressureMapping itself
+// (complete_result finishes its result); its case in make_pressure_mapping
+// (transfer/PressureMapping.cpp); a test in tests/unit/test_pressure_transfer.cpp; the key tables
+// of docs/CASE_FORMAT.md regenerated (`flexwave print-defaults --markdown`). Options of its own go
+// into PressureMappingOptions (with validate()) and, if a case sets them, into io/CaseSchema.cpp,
+// src/core/CaseSpec.hpp, io/CaseReader.cpp and src/pipeline/TransferSetup.cpp; summary fields into
+// PressureMappingSummary (and text()). Nothing else in src/pipeline changes.
 #pragma once
 
 #include <Eigen/Core>

@@ -89,7 +89,18 @@ void SmoothedPressureMapping::locate_and_assemble(SmoothingMesh mesh) {
       std::max({s.panels.max_distance(), nodes.max_distance(), s.gauss.max_distance()});
 }
 
+const MappingSetup& SmoothedPressureMapping::setup() const {
+  FLEXWAVE_CHECK(setup_, "the set-up is released by factorise()");
+  return *setup_;
+}
+
+const SmoothingSystem& SmoothedPressureMapping::system() const {
+  FLEXWAVE_CHECK(system_, "the method's constructor calls factorise()");
+  return *system_;
+}
+
 void SmoothedPressureMapping::factorise(const Eigen::SparseMatrix<double>& extra) {
+  FLEXWAVE_CHECK(setup_ && !system_, "factorise() once per mapping");
   system_ = std::make_unique<SmoothingSystem>(std::move(setup_->mesh), setup_->panels,
                                               options_.smoothing, extra);
   summary_.factorisations = 1;

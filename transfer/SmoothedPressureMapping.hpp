@@ -39,7 +39,7 @@ class SmoothedPressureMapping : public PressureMapping {
 
   // The smoothed field's full dofs for real data (n_panels x m).
   Eigen::MatrixXd smooth(const Eigen::MatrixXd& pressures) const;
-  const SmoothingSystem& system() const { return *system_; }
+  const SmoothingSystem& system() const;
   // Structural generalized forces per unit dof: W = constraint_matrix() d (n_modes x n_dofs).
   const Eigen::MatrixXd& constraint_matrix() const { return h_struct_; }
 
@@ -50,7 +50,7 @@ class SmoothedPressureMapping : public PressureMapping {
                           StructuralSurface structure, const PressureMappingOptions& options);
 
   // Valid until factorise().
-  const MappingSetup& setup() const { return *setup_; }
+  const MappingSetup& setup() const;
   // Assembles K (+ extra, symmetric positive semidefinite on the full dofs) on the set-up's mesh
   // and factorises it, once; the set-up is released.
   void factorise(const Eigen::SparseMatrix<double>& extra = {});

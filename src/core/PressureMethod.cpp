@@ -1,7 +1,8 @@
 #include "core/PressureMethod.hpp"
 
 #include <array>
-#include <stdexcept>
+
+#include "core/Error.hpp"
 
 namespace flexwave {
 
@@ -17,7 +18,7 @@ constexpr std::array<PressureMethodName, 4> kMethods{{
 const PressureMethodName& entry(PressureMethod m) {
   for (const PressureMethodName& n : kMethods)
     if (n.method == m) return n;
-  throw std::logic_error("a PressureMethod has no entry in the table of names");
+  throw InternalError(__FILE__, __LINE__, "entry(m)", "a PressureMethod has no name");
 }
 
 }  // namespace
