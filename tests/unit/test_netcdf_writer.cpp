@@ -233,7 +233,8 @@ TEST(NetcdfWriter, UnwritablePathIsAClearError) {
 
 TEST(NetcdfWriter, NeedsTheWavenumbers) {
   flexwave::HydroDatabase db = sample(6);
-  const auto dir = flexwave::test::fresh_temp_dir("netcdf_no_k");
+  const flexwave::test::TempDir dir_tmp("netcdf_no_k");
+  const std::filesystem::path& dir = dir_tmp.path();
   db.wavenumbers.clear();
   EXPECT_NE(flexwave::test::input_error_of([&] {
               flexwave::write_netcdf(db, dir / "a.nc");
