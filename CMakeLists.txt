@@ -33,7 +33,8 @@ add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 
 include(FlexwaveLibrary)
 
-# One library per top folder; data flows core -> io -> structure -> fluid -> pipeline -> cli.
+# One library per top folder; data flows core -> io -> linalg -> structure, fluid, transfer, ... ->
+# pipeline -> cli.
 flexwave_library(flexwave_core src/core DEPS Eigen3::Eigen)
 # core/Version.hpp: the version from project(VERSION), for everything that prints or writes it.
 configure_file(src/core/Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ONLY)
@@ -43,15 +44,18 @@ find_package(assimp REQUIRED)  # STL/OBJ/PLY/OFF/glTF meshes (io/AssimpMeshReade
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)  # Capytaine-layout .nc (io/NetcdfWriter.cpp)
 flexwave_library(flexwave_io io DEPS flexwave_core PkgConfig::TOMLPP nlohmann_json::nlohmann_json
   assimp::assimp PkgConfig::NETCDF)
-flexwave_library(flexwave_structure solver/structure
-  DEPS flexwave_core Spectra::Spectra FlexwaveSuiteSparse::cholmod OpenMP::OpenMP_CXX)
+# The factorisations the kernels share: sparse Cholesky (CHOLMOD) and the dense complex LU (LAPACK).
 find_package(LAPACK REQUIRED)
 find_library(LAPACKE_LIBRARY lapacke REQUIRED)
-flexwave_library(flexwave_fluid solver/fluid DEPS flexwave_core OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} LAPACK::LAPACK)
+flexwave_library(flexwave_linalg solver/linalg
+  DEPS flexwave_core FlexwaveSuiteSparse::cholmod OpenMP::OpenMP_CXX ${LAPACKE_LIBRARY} LAPACK::LAPACK)
+flexwave_library(flexwave_structure solver/structure
+  DEPS flexwave_core flexwave_linalg Spectra::Spectra OpenMP::OpenMP_CXX)
+flexwave_library(flexwave_fluid solver/fluid DEPS flexwave_core flexwave_linalg OpenMP::OpenMP_CXX)
 flexwave_library(flexwave_hydrostatics hydrostatics DEPS flexwave_core flexwave_structure)
 flexwave_library(flexwave_response solver/response DEPS flexwave_core flexwave_structure)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-flexwave_library(flexwave_transfer transfer DEPS flexwave_core flexwave_structure PkgConfig::IPOPT)
+flexwave_library(flexwave_transfer transfer DEPS flexwave_core flexwave_linalg flexwave_structure PkgConfig::IPOPT)
 # Off-screen images (OSMesa: software OpenGL, no GPU or display) and plots (Cairo).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -67,8 +71,10 @@ add_custom_command(OUTPUT ${default_case_cpp}
   DEPENDS ${CMAKE_SOURCE_DIR}/cases/barge/case.toml ${CMAKE_SOURCE_DIR}/cmake/EmbedText.cmake)
 target_sources(flexwave_pipeline PRIVATE ${default_case_cpp})
 
+# The commands (check, compare, render) on the stages, and the command line.
+flexwave_library(flexwave_commands src/cli/commands DEPS flexwave_pipeline)
 add_executable(flexwave src/cli/main.cpp)
-target_link_libraries(flexwave PRIVATE flexwave_pipeline CLI11::CLI11)
+target_link_libraries(flexwave PRIVATE flexwave_commands CLI11::CLI11)
 install(TARGETS flexwave RUNTIME DESTINATION bin)
 
 if(FLEXWAVE_BUILD_TESTS)

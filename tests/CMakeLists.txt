@@ -6,7 +6,7 @@ file(GLOB support_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.c
 add_library(flexwave_test_support STATIC ${support_srcs})
 target_include_directories(flexwave_test_support PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/src
   ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flexwave_test_support PUBLIC flexwave_pipeline flexwave_transfer GTest::gtest GTest::gmock)
+target_link_libraries(flexwave_test_support PUBLIC flexwave_commands flexwave_pipeline flexwave_transfer GTest::gtest GTest::gmock)
 # The two paths are private to support/TestSupport.cpp (source_dir(), build_output_dir()): the
 # test sources compile to the same command line in every checkout (ccache hits across clones).
 target_compile_definitions(flexwave_test_support PRIVATE
@@ -180,7 +180,7 @@ add_test(NAME e2e.transfer_box_outputs
           -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/check_transfer.cmake)
 set_tests_properties(e2e.transfer_box_outputs PROPERTIES LABELS "e2e" DEPENDS e2e.transfer_box)
 
-# `flexwave check` (pipeline/CheckCommand.hpp): every case directory passes and prints its
+# `flexwave check` (cli/commands/CheckCommand.hpp): every case directory passes and prints its
 # checks and effective settings; an overweight box fails with exit code 1; the template of
 # `flexwave print-defaults` is a case that passes.
 foreach(case box box_imported halfcylinder hemisphere barge cylinder)

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/structure/SparseCholesky.hpp"
+#include "solver/linalg/SparseCholesky.hpp"
 #include "transfer/InterfaceConstraints.hpp"
 #include "transfer/NodalConstraints.hpp"
 #include "transfer/SmoothingMesh.hpp"

@@ -14,7 +14,7 @@
 #include <cstdint>
 
 #include "core/Error.hpp"
-#include "solver/fluid/ComplexLu.hpp"
+#include "solver/linalg/ComplexLu.hpp"
 #include "solver/fluid/RankineIntegrals.hpp"
 
 namespace flexwave {

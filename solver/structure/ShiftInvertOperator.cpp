@@ -3,7 +3,7 @@
 #include <Eigen/QR>
 
 #include "core/Error.hpp"
-#include "solver/structure/SparseCholesky.hpp"
+#include "solver/linalg/SparseCholesky.hpp"
 
 namespace flexwave {
 

@@ -7,7 +7,7 @@
 // Unlike the regular-inverse generalized form, no product with K - sigma M is needed per step.
 // Known eigenvectors (the rigid modes of a free structure) can be deflated: the operator is then
 // Q C Q with Q = I - Y Y^T, Y an orthonormal basis of their images L^T P r.
-// The factorisation is solver/structure/SparseCholesky (CHOLMOD).
+// The factorisation is solver/linalg/SparseCholesky (CHOLMOD).
 #pragma once
 
 #include <Eigen/Core>

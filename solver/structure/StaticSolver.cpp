@@ -8,7 +8,7 @@
 
 #include "core/Error.hpp"
 #include "solver/structure/ModalAnalysis.hpp"
-#include "solver/structure/SparseCholesky.hpp"
+#include "solver/linalg/SparseCholesky.hpp"
 
 namespace flexwave {
 

@@ -5,84 +5,55 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "cli/commands/CheckCommand.hpp"
+#include "cli/commands/CompareCommand.hpp"
+#include "cli/commands/RenderCommand.hpp"
 #include "core/Error.hpp"
 #include "core/Version.hpp"
 #include "io/CaseReader.hpp"
 #include "io/CaseSchema.hpp"
-#include "pipeline/CheckCommand.hpp"
-#include "pipeline/CompareCommand.hpp"
 #include "pipeline/DefaultCase.hpp"
 #include "pipeline/HydroStage.hpp"
 #include "pipeline/HydrostaticsStage.hpp"
 #include "pipeline/Pipeline.hpp"
-#include "pipeline/RenderCommand.hpp"
 #include "pipeline/TransferStage.hpp"
 
 namespace {
 
-struct CaseArgs {
-  std::string case_path;
-  std::string out_dir;
-  bool quiet = false;
-};
+using flexwave::CaseSpec;
+using flexwave::RunOptions;
 
-void add_case_args(CLI::App* cmd, CaseArgs& a) {
-  cmd->add_option(
-      "CASE", a.case_path,
+// A command that reads a case: its sub-app, its arguments and what it runs.
+struct CaseCommand {
+  CLI::App* app = nullptr;
+  std::string case_path, out_dir;
+  bool quiet = false;
+  std::function<int(const CaseSpec&, const RunOptions&)> run;
+};
+using CaseCommands = std::vector<std::unique_ptr<CaseCommand>>;
+
+// Adds the command `name` with the arguments every case command takes (CASE, --out, --quiet).
+CaseCommand& add_case_command(CLI::App& app, CaseCommands& all, const char* name, const char* help,
+                              std::function<int(const CaseSpec&, const RunOptions&)> run) {
+  auto& cmd = *all.emplace_back(std::make_unique<CaseCommand>());
+  cmd.app = app.add_subcommand(name, help);
+  cmd.run = std::move(run);
+  cmd.app->add_option(
+      "CASE", cmd.case_path,
       "case directory (with case.toml) or .toml file; default: the embedded barge case");
-  cmd->add_option("--out", a.out_dir, "write results into this directory instead of out/<case>/");
-  cmd->add_flag("-q,--quiet", a.quiet, "no progress messages");
+  cmd.app->add_option("--out", cmd.out_dir,
+                      "write results into this directory instead of out/<case>/");
+  cmd.app->add_flag("-q,--quiet", cmd.quiet, "no progress messages");
+  return cmd;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "flexwave: frequency-domain linear hydroelastic analysis of floating structures.\n"
-      "Shell-FE dry modes, Green-function panel fluid solution, energy-conserving pressure "
-      "transfer\n"
-      "(LF-S), complete hydrostatic stiffness, RAOs, displacements and stresses."};
-  app.set_version_flag("--version", std::string("flexwave ") + flexwave::kFlexwaveVersion);
-  app.require_subcommand(1);
-
-  CaseArgs run_args, modes_args, hydro_args, hydrostatics_args, render_args, check_args,
-      transfer_args, compare_args;
-  CLI::App* run = app.add_subcommand(
-      "run",
-      "run the whole pipeline on a case (no CASE: the embedded barge): dry modes, hydrostatic "
-      "stiffness, transfer, fluid solution, response on the fluid and the structural path, "
-      "images; into out/<case>/");
-  add_case_args(run, run_args);
-  CLI::App* modes = app.add_subcommand(
-      "modes",
-      "dry modal analysis: frequencies, mode shapes (CSV, VTU), modal stresses, mass, CoG, "
-      "inertia and the weight/buoyancy check, into out/<case>/modes/");
-  add_case_args(modes, modes_args);
-  CLI::App* hydro = app.add_subcommand(
-      "hydro",
-      "rigid-body hydrodynamics on the fluid mesh alone: added mass, damping, exciting forces "
-      "(pressure and Haskind), classical restoring, RAOs, into out/<case>/hydro/");
-  add_case_args(hydro, hydro_args);
-  CLI::App* hydrostatics = app.add_subcommand(
-      "hydrostatics",
-      "hydrostatic stiffness of a flexible structure on its modes (rigid and dry flexible): static "
-      "equilibrium under weight and still-water pressure, K^p + K^g, C = Psi^T K Psi, the "
-      "classical matrix, into out/<case>/hydrostatics/");
-  add_case_args(hydrostatics, hydrostatics_args);
-  CLI::App* transfer = app.add_subcommand(
-      "transfer",
-      "the transfer step alone: modes to the fluid mesh, and every pressure field back to the "
-      "structure by pure smoothing, GF-S, GF-F and LF-S, with the generalized forces on both "
-      "meshes, into out/<case>/transfer/");
-  add_case_args(transfer, transfer_args);
-  CLI::App* render = app.add_subcommand(
-      "render",
-      "pressure-contour image of one period and heading on the fluid mesh, the structural mesh or "
-      "both side by side, into out/<case>/images/");
-  add_case_args(render, render_args);
-  flexwave::RenderRequest rr;
+// The options of `flexwave render` beyond the case's.
+void add_render_options(CLI::App* render, flexwave::RenderRequest& rr) {
   render->add_option("--field", rr.field, "total, incident, diffraction or radiation")
       ->capture_default_str();
   render->add_option("--part", rr.part, "real, imag or abs")->capture_default_str();
@@ -95,72 +66,107 @@ int main(int argc, char** argv) {
                      "camera)");
   render->add_option("--width", rr.width, "image width, pixels (default: the case's)");
   render->add_option("--height", rr.height, "image height, pixels (default: the case's)");
-  CLI::App* compare = app.add_subcommand(
-      "compare",
+}
+
+// The commands that solve: run, modes, hydro, hydrostatics, transfer.
+void add_solve_commands(CLI::App& app, CaseCommands& all) {
+  add_case_command(app, all, "run",
+                   "run the whole pipeline on a case (no CASE: the embedded barge): dry modes, "
+                   "hydrostatic stiffness, transfer, fluid solution, response on the fluid and "
+                   "the structural path, images; into out/<case>/",
+                   flexwave::run_all);
+  add_case_command(app, all, "modes",
+                   "dry modal analysis: frequencies, mode shapes (CSV, VTU), modal stresses, "
+                   "mass, CoG, inertia and the weight/buoyancy check, into out/<case>/modes/",
+                   flexwave::run_modes);
+  add_case_command(app, all, "hydro",
+                   "rigid-body hydrodynamics on the fluid mesh alone: added mass, damping, "
+                   "exciting forces (pressure and Haskind), classical restoring, RAOs, into "
+                   "out/<case>/hydro/",
+                   flexwave::run_hydro);
+  add_case_command(app, all, "hydrostatics",
+                   "hydrostatic stiffness of a flexible structure on its modes (rigid and dry "
+                   "flexible): static equilibrium under weight and still-water pressure, K^p + "
+                   "K^g, C = Psi^T K Psi, the classical matrix, into out/<case>/hydrostatics/",
+                   flexwave::run_hydrostatics);
+  add_case_command(app, all, "transfer",
+                   "the transfer step alone: modes to the fluid mesh, and every pressure field "
+                   "back to the structure by pure smoothing, GF-S, GF-F and LF-S, with the "
+                   "generalized forces on both meshes, into out/<case>/transfer/",
+                   flexwave::run_transfer);
+}
+
+// The commands that look at a case or its results: render, compare, check.
+void add_inspect_commands(CLI::App& app, CaseCommands& all, flexwave::RenderRequest& rr,
+                          flexwave::CompareRequest& cr) {
+  CaseCommand& render = add_case_command(
+      app, all, "render",
+      "pressure-contour image of one period and heading on the fluid mesh, the structural mesh "
+      "or both side by side, into out/<case>/images/",
+      [&rr](const CaseSpec& c, const RunOptions& o) { return flexwave::run_render(c, rr, o); });
+  add_render_options(render.app, rr);
+  CaseCommand& compare = add_case_command(
+      app, all, "compare",
       "our results (out/<case>/response or hydro) against a reference (CSV of "
       "docs/REFERENCE_FORMAT.md, or WAMIT .1/.3/.4): differences.csv and overlay plots, into "
-      "out/<case>/compare/");
-  add_case_args(compare, compare_args);
-  flexwave::CompareRequest cr;
-  compare->add_option("--reference", cr.reference, "reference file (.csv, or a WAMIT .1/.3/.4)")
+      "out/<case>/compare/",
+      [&cr](const CaseSpec& c, const RunOptions& o) { return flexwave::run_compare(c, cr, o); });
+  compare.app->add_option("--reference", cr.reference, "reference file (.csv, or a WAMIT .1/.3/.4)")
       ->required();
-  compare->add_option("--results", cr.results, "auto, hydro or response")->capture_default_str();
-  CLI::App* check = app.add_subcommand(
-      "check",
-      "validate a case without solving: fluid mesh (normals, waterline, closure, quality, panels "
-      "per wavelength), structural mesh (connectivity, quality, sets), patch coverage, "
-      "weight/buoyancy; print the effective settings; exit 1 when a check fails");
-  add_case_args(check, check_args);
-  CLI::App* show =
-      app.add_subcommand("default-case", "print the embedded default case (a commented case.toml)");
-  CLI::App* defaults = app.add_subcommand(
-      "print-defaults", "print a commented case template with every key and its default");
+  compare.app->add_option("--results", cr.results, "auto, hydro or response")
+      ->capture_default_str();
+  add_case_command(app, all, "check",
+                   "validate a case without solving: fluid mesh (normals, waterline, closure, "
+                   "quality, panels per wavelength), structural mesh (connectivity, quality, "
+                   "sets), patch coverage, weight/buoyancy; print the effective settings; exit 1 "
+                   "when a check fails",
+                   [](const CaseSpec& c, const RunOptions&) { return flexwave::run_check(c); });
+}
+
+// The commands that only print (no case): their output, chosen after parsing.
+struct PrintCommands {
+  CLI::App *default_case = nullptr, *defaults = nullptr, *generators = nullptr;
   bool markdown = false;
-  defaults->add_flag("--markdown", markdown,
-                     "print the key tables of docs/CASE_FORMAT.md instead (from the same schema)");
-  CLI::App* gens =
+};
+
+void add_print_commands(CLI::App& app, PrintCommands& p) {
+  p.default_case =
+      app.add_subcommand("default-case", "print the embedded default case (a commented case.toml)");
+  p.defaults = app.add_subcommand("print-defaults",
+                                  "print a commented case template with every key and its default");
+  p.defaults->add_flag(
+      "--markdown", p.markdown,
+      "print the key tables of docs/CASE_FORMAT.md instead (from the same schema)");
+  p.generators =
       app.add_subcommand("generators", "list the built-in mesh generators and their parameters");
+}
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+// The text of the print command that was given; empty when none was.
+std::string printed_text(const PrintCommands& p) {
+  if (p.default_case->parsed()) return flexwave::default_case_toml();
+  if (p.defaults->parsed())
+    return p.markdown ? flexwave::case_key_tables_markdown() : flexwave::case_template();
+  if (p.generators->parsed()) return flexwave::describe_generators();
+  return {};
+}
+
+// Runs the case command that was parsed.
+int run_case_command(const CaseCommands& all) {
+  for (const auto& cmd : all) {
+    if (!cmd->app->parsed()) continue;
+    const CaseSpec c = flexwave::load_case(cmd->case_path);
+    RunOptions opt;
+    opt.out_dir = cmd->out_dir;
+    opt.quiet = cmd->quiet;
+    return cmd->run(c, opt);
   }
+  return 0;
+}
 
+// The exit code of the exception being handled, after printing it.
+int report_current_exception() {
   try {
-    if (show->parsed()) {
-      std::fputs(flexwave::default_case_toml().c_str(), stdout);
-      return 0;
-    }
-    if (defaults->parsed()) {
-      std::fputs(markdown ? flexwave::case_key_tables_markdown().c_str()
-                          : flexwave::case_template().c_str(),
-                 stdout);
-      return 0;
-    }
-    if (gens->parsed()) {
-      std::fputs(flexwave::describe_generators().c_str(), stdout);
-      return 0;
-    }
-    CaseArgs& a = run->parsed()            ? run_args
-                  : modes->parsed()        ? modes_args
-                  : hydro->parsed()        ? hydro_args
-                  : hydrostatics->parsed() ? hydrostatics_args
-                  : transfer->parsed()     ? transfer_args
-                  : render->parsed()       ? render_args
-                  : compare->parsed()      ? compare_args
-                                           : check_args;
-    const flexwave::CaseSpec c = flexwave::load_case(a.case_path);
-    flexwave::RunOptions opt;
-    opt.out_dir = a.out_dir;
-    opt.quiet = a.quiet;
-    if (check->parsed()) return flexwave::run_check(c);
-    if (hydro->parsed()) return flexwave::run_hydro(c, opt);
-    if (hydrostatics->parsed()) return flexwave::run_hydrostatics(c, opt);
-    if (transfer->parsed()) return flexwave::run_transfer(c, opt);
-    if (render->parsed()) return flexwave::run_render(c, rr, opt);
-    if (compare->parsed()) return flexwave::run_compare(c, cr, opt);
-    return run->parsed() ? flexwave::run_all(c, opt) : flexwave::run_modes(c, opt);
+    throw;
   } catch (const flexwave::InputError& e) {
     std::fprintf(stderr, "flexwave: error: %s\n", e.what());
     return 2;
@@ -173,5 +179,38 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "flexwave: internal error: %s\n", e.what());
     return 4;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "flexwave: frequency-domain linear hydroelastic analysis of floating structures.\n"
+      "Shell-FE dry modes, Green-function panel fluid solution, energy-conserving pressure "
+      "transfer\n"
+      "(LF-S), complete hydrostatic stiffness, RAOs, displacements and stresses."};
+  app.set_version_flag("--version", std::string("flexwave ") + flexwave::kFlexwaveVersion);
+  app.require_subcommand(1);
+  CaseCommands commands;
+  flexwave::RenderRequest rr;
+  flexwave::CompareRequest cr;
+  PrintCommands print;
+  add_solve_commands(app, commands);
+  add_inspect_commands(app, commands, rr, cr);
+  add_print_commands(app, print);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (const std::string text = printed_text(print); !text.empty()) {
+      std::fputs(text.c_str(), stdout);
+      return 0;
+    }
+    return run_case_command(commands);
+  } catch (...) {
+    return report_current_exception();
   }
 }

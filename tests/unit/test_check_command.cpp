@@ -1,4 +1,4 @@
-// `flexwave check` (pipeline/CheckCommand.hpp): the mesh checks on good and bad meshes (flipped
+// `flexwave check` (cli/commands/CheckCommand.hpp): the mesh checks on good and bad meshes (flipped
 // panels, inward normals, holes, panels above the water, degenerate and stretched panels, too few
 // panels per wavelength, a shell in two parts) and the case checks on the case directories. The
 // effective settings and the template: test_case_schema.cpp.
@@ -9,7 +9,7 @@
 
 #include "core/generators/BoxGenerator.hpp"
 #include "io/CaseReader.hpp"
-#include "pipeline/CheckCommand.hpp"
+#include "cli/commands/CheckCommand.hpp"
 #include "solver/fluid/DeepWaterGreenFunction.hpp"
 #include "support/TestSupport.hpp"
 

@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "core/Error.hpp"
-#include "solver/fluid/ComplexLu.hpp"
+#include "solver/linalg/ComplexLu.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "solver/structure/SparseCholesky.hpp"
+#include "solver/linalg/SparseCholesky.hpp"
 
 #include <cholmod.h>
 

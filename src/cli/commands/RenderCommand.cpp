@@ -1,4 +1,4 @@
-#include "pipeline/RenderCommand.hpp"
+#include "cli/commands/RenderCommand.hpp"
 
 #include <complex>
 #include <cstdio>

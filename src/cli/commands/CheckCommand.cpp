@@ -1,4 +1,4 @@
-#include "pipeline/CheckCommand.hpp"
+#include "cli/commands/CheckCommand.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -150,21 +150,9 @@ double check_quality(const SurfaceMesh& m, const std::string& topic, const std::
   return size;
 }
 
-}  // namespace
-
-void check_fluid_mesh(const SurfaceMesh& m, const std::vector<double>& periods, double gravity,
-                      const GreenFunction& water, CheckReport& r, const MeshQualityLimits& limits) {
-  const std::string topic = "fluid mesh";
-  if (m.element_count() == 0) {
-    r.add(CheckLevel::error, topic, "has no panels");
-    return;
-  }
-  const double scale = length_scale(m);
-  const double tol = 1e-6 * scale;
-  r.add(CheckLevel::info, topic,
-        std::to_string(m.element_count()) + " panels, " + std::to_string(m.node_count()) +
-            " nodes, " + std::to_string(m.group_names.size()) + " groups");
-  // Waterline: nothing above z = 0.
+// Waterline: nothing of the wetted surface above z = 0.
+void check_below_waterline(const SurfaceMesh& m, double tol, const std::string& topic,
+                           CheckReport& r) {
   int above = 0;
   for (int i = 0; i < m.node_count(); ++i)
     if (m.nodes(i, 2) > tol) ++above;
@@ -174,54 +162,71 @@ void check_fluid_mesh(const SurfaceMesh& m, const std::vector<double>& periods, 
               " nodes above the still-water plane (highest z = " + g6(m.nodes.col(2).maxCoeff()) +
               " m): the fluid mesh is the wetted surface, z <= 0; cut the hull at the waterline "
               "or check [fluid] up and the draft");
-  // Orientation and closure from the edges.
+}
+
+// The edges of the fluid mesh, classified: flipped (shared by panels of opposite orientation),
+// non-manifold, open on z = 0 (the waterline) and open below it.
+struct FluidEdges {
   int flipped = 0, open_below = 0, nonmanifold = 0, waterline = 0, first_flip = -1, first_open = -1;
   double waterline_length = 0;
+};
+
+FluidEdges classify_fluid_edges(const SurfaceMesh& m, double tol) {
+  FluidEdges f;
   for (const auto& [key, u] : edge_table(m)) {
     if (u.uses == 2 && u.forward != 1) {
-      ++flipped;
-      if (first_flip < 0) first_flip = u.element;
+      ++f.flipped;
+      if (f.first_flip < 0) f.first_flip = u.element;
     } else if (u.uses > 2) {
-      ++nonmanifold;
+      ++f.nonmanifold;
     } else if (u.uses == 1) {
       const bool on_plane =
           std::abs(m.nodes(key.first, 2)) <= tol && std::abs(m.nodes(key.second, 2)) <= tol;
       if (on_plane) {
-        ++waterline;
-        waterline_length += (m.nodes.row(key.first) - m.nodes.row(key.second)).norm();
+        ++f.waterline;
+        f.waterline_length += (m.nodes.row(key.first) - m.nodes.row(key.second)).norm();
       } else {
-        ++open_below;
-        if (first_open < 0) first_open = u.element;
+        ++f.open_below;
+        if (f.first_open < 0) f.first_open = u.element;
       }
     }
   }
-  if (flipped)
+  return f;
+}
+
+// Orientation and closure from the edges.
+void check_fluid_edges(const SurfaceMesh& m, double tol, const std::string& topic, CheckReport& r) {
+  const FluidEdges f = classify_fluid_edges(m, tol);
+  if (f.flipped)
     r.add(CheckLevel::error, topic,
-          std::to_string(flipped) +
+          std::to_string(f.flipped) +
               " edges shared by panels of opposite orientation, the first at " +
-              element_name(m, first_flip) +
+              element_name(m, f.first_flip) +
               ": orient every panel the same way (normals out of the body, into the water)");
-  if (nonmanifold)
+  if (f.nonmanifold)
     r.add(CheckLevel::error, topic,
-          std::to_string(nonmanifold) +
+          std::to_string(f.nonmanifold) +
               " edges shared by more than two panels: the wetted surface must be a single "
               "sheet (remove internal faces)");
-  if (open_below)
+  if (f.open_below)
     r.add(CheckLevel::error, topic,
-          std::to_string(open_below) + " open edges below the waterline, the first at " +
-              element_name(m, first_open) +
+          std::to_string(f.open_below) + " open edges below the waterline, the first at " +
+              element_name(m, f.first_open) +
               ": the wetted surface has holes or unwelded seams (close the mesh, or give "
               "mirror_x / mirror_y for a half mesh)");
-  if (waterline == 0)
+  if (f.waterline == 0)
     r.add(CheckLevel::warning, topic,
           "no waterline (no open edge on z = 0): a closed or fully submerged body; the interior "
           "lid and the waterplane restoring need a surface-piercing hull");
   else
     r.add(CheckLevel::info, topic,
-          "waterline: " + std::to_string(waterline) + " edges, length " + g6(waterline_length) +
+          "waterline: " + std::to_string(f.waterline) + " edges, length " + g6(f.waterline_length) +
               " m");
-  // Normals out of the body: the enclosed volume sum z n_z A (divergence theorem, the lid at
-  // z = 0 adds nothing) is positive.
+}
+
+// Normals out of the body: the enclosed volume sum z n_z A (divergence theorem, the lid at
+// z = 0 adds nothing) is positive.
+void check_fluid_orientation(const SurfaceMesh& m, const std::string& topic, CheckReport& r) {
   double volume = 0;
   for (int e = 0; e < m.element_count(); ++e)
     volume += m.element_centroid(e).z() * m.element_normal(e).z() * m.element_area(e);
@@ -233,22 +238,46 @@ void check_fluid_mesh(const SurfaceMesh& m, const std::vector<double>& periods, 
   else
     r.add(CheckLevel::info, topic,
           "normals out of the body: enclosed volume " + g6(volume) + " m^3");
-  const double size = check_quality(m, topic, "panels", r, limits);
-  if (!periods.empty()) {
-    const double t_min = *std::min_element(periods.begin(), periods.end());
-    const double lambda =
-        2 * std::numbers::pi / water.wavenumber(2 * std::numbers::pi / t_min, gravity);
-    const double per_wave = lambda / size;
-    const std::string text = "largest panel " + g6(size) + " m, shortest wavelength " + g6(lambda) +
-                             " m (T = " + g6(t_min) + " s, " + water.name() +
-                             "): " + fmt("%.1f", per_wave) + " panels per wavelength";
-    if (per_wave < limits.min_panels_per_wave)
-      r.add(CheckLevel::warning, topic,
-            text + ", fewer than " + g6(limits.min_panels_per_wave) +
-                ": refine the mesh or drop the shortest periods");
-    else
-      r.add(CheckLevel::info, topic, text);
+}
+
+// Panels per wavelength at the shortest period, against the largest panel `size`.
+void check_panels_per_wavelength(double size, const std::vector<double>& periods, double gravity,
+                                 const GreenFunction& water, const std::string& topic,
+                                 CheckReport& r, const MeshQualityLimits& limits) {
+  if (periods.empty()) return;
+  const double t_min = *std::min_element(periods.begin(), periods.end());
+  const double lambda =
+      2 * std::numbers::pi / water.wavenumber(2 * std::numbers::pi / t_min, gravity);
+  const double per_wave = lambda / size;
+  const std::string text = "largest panel " + g6(size) + " m, shortest wavelength " + g6(lambda) +
+                           " m (T = " + g6(t_min) + " s, " + water.name() +
+                           "): " + fmt("%.1f", per_wave) + " panels per wavelength";
+  if (per_wave < limits.min_panels_per_wave)
+    r.add(CheckLevel::warning, topic,
+          text + ", fewer than " + g6(limits.min_panels_per_wave) +
+              ": refine the mesh or drop the shortest periods");
+  else
+    r.add(CheckLevel::info, topic, text);
+}
+
+}  // namespace
+
+void check_fluid_mesh(const SurfaceMesh& m, const std::vector<double>& periods, double gravity,
+                      const GreenFunction& water, CheckReport& r, const MeshQualityLimits& limits) {
+  const std::string topic = "fluid mesh";
+  if (m.element_count() == 0) {
+    r.add(CheckLevel::error, topic, "has no panels");
+    return;
   }
+  const double tol = 1e-6 * length_scale(m);
+  r.add(CheckLevel::info, topic,
+        std::to_string(m.element_count()) + " panels, " + std::to_string(m.node_count()) +
+            " nodes, " + std::to_string(m.group_names.size()) + " groups");
+  check_below_waterline(m, tol, topic, r);
+  check_fluid_edges(m, tol, topic, r);
+  check_fluid_orientation(m, topic, r);
+  const double size = check_quality(m, topic, "panels", r, limits);
+  check_panels_per_wavelength(size, periods, gravity, water, topic, r, limits);
 }
 
 void check_structural_mesh(const SurfaceMesh& m, CheckReport& r, const MeshQualityLimits& limits) {

@@ -1,4 +1,4 @@
-#include "pipeline/CompareCommand.hpp"
+#include "cli/commands/CompareCommand.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "solver/fluid/ComplexLu.hpp"
+#include "solver/linalg/ComplexLu.hpp"
 
 #include <cblas.h>
 #include <lapacke.h>
