@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 
 namespace flexwave {
@@ -20,7 +21,7 @@ void put_text(std::ostream& os, const std::string& s) {
 
 void put(std::ostream& os, const CsvTable::Cell& c) {
   if (const double* d = std::get_if<double>(&c)) {
-    if (!std::isfinite(*d)) throw std::logic_error("non-finite number in a result table");
+    FLEXWAVE_CHECK(std::isfinite(*d), "non-finite number in a result table");
     os << *d;
   } else if (const long long* i = std::get_if<long long>(&c)) {
     os << *i;
@@ -47,9 +48,9 @@ void write_table(std::ostream& os, const std::vector<std::string>& cols,
 }  // namespace
 
 void CsvTable::add_row(std::vector<Cell> row) {
-  if (row.size() != columns_.size())
-    throw std::logic_error("CsvTable row has " + std::to_string(row.size()) + " cells for " +
-                           std::to_string(columns_.size()) + " columns");
+  FLEXWAVE_CHECK(row.size() == columns_.size(), "CsvTable row has " + std::to_string(row.size()) +
+                                                    " cells for " +
+                                                    std::to_string(columns_.size()) + " columns");
   rows_.push_back(std::move(row));
 }
 

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 
 namespace flexwave {
@@ -22,11 +23,9 @@ void write_vtu(const std::filesystem::path& path, const SurfaceMesh& mesh,
                const std::vector<VtuField>& point_fields,
                const std::vector<VtuField>& cell_fields) {
   for (const auto& f : point_fields)
-    if (f.values.rows() != mesh.node_count())
-      throw std::logic_error("vtu point field size: " + f.name);
+    FLEXWAVE_CHECK(f.values.rows() == mesh.node_count(), "vtu point field size: " + f.name);
   for (const auto& f : cell_fields)
-    if (f.values.rows() != mesh.element_count())
-      throw std::logic_error("vtu cell field size: " + f.name);
+    FLEXWAVE_CHECK(f.values.rows() == mesh.element_count(), "vtu cell field size: " + f.name);
   write_atomically(path, [&](std::ostream& os) {
     os.precision(10);
     os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
@@ -67,8 +66,8 @@ void write_vtu(const std::filesystem::path& path, const SurfaceMesh& mesh,
 
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries) {
   for (const auto& e : entries)
-    if (e.file.is_absolute() || e.file.empty())
-      throw std::logic_error("pvd entry must be a relative path: " + e.file.string());
+    FLEXWAVE_CHECK(!e.file.is_absolute() && !e.file.empty(),
+                   "pvd entry must be a relative path: " + e.file.string());
   write_atomically(path, [&](std::ostream& os) {
     os.precision(10);
     os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "

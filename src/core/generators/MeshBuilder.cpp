@@ -1,12 +1,12 @@
 #include "core/generators/MeshBuilder.hpp"
 
-#include "core/Error.hpp"
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/Error.hpp"
 
 namespace flexwave::detail {
 
@@ -64,7 +64,7 @@ void MeshBuilder::add_element(const std::array<int, 4>& nodes, int group) {
   for (int i = 0; i < count; ++i)
     for (int j = i + 1; j < count; ++j)
       if (nodes[static_cast<std::size_t>(i)] == nodes[static_cast<std::size_t>(j)])
-        throw std::logic_error("mesh generator: twisted element (repeated node)");
+        FLEXWAVE_CHECK(false, "mesh generator: twisted element (repeated node)");
   // Area of the fan about the corner mean, as SurfaceMesh::element_area measures it.
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (int i = 0; i < count; ++i)
@@ -79,7 +79,7 @@ void MeshBuilder::add_element(const std::array<int, 4>& nodes, int group) {
     n += (p - c).cross(q - c);
     scale = std::max(scale, (q - p).squaredNorm());
   }
-  if (!(n.norm() > 1e-12 * scale)) throw std::logic_error("mesh generator: zero-area element");
+  FLEXWAVE_CHECK(n.norm() > 1e-12 * scale, "mesh generator: zero-area element");
   MeshElement e;
   e.nodes = nodes;
   e.group = group;
@@ -99,8 +99,9 @@ Block coons_block(const std::vector<Eigen::Vector3d>& bottom,
   Block b;
   b.nu = static_cast<int>(bottom.size()) - 1;
   b.nv = static_cast<int>(left.size()) - 1;
-  if (b.nu < 1 || b.nv < 1 || top.size() != bottom.size() || right.size() != left.size())
-    throw std::logic_error("coons_block: inconsistent side node counts");
+  FLEXWAVE_CHECK(
+      b.nu >= 1 && b.nv >= 1 && top.size() == bottom.size() && right.size() == left.size(),
+      "coons_block: inconsistent side node counts");
   const auto nu = static_cast<std::size_t>(b.nu);
   const auto nv = static_cast<std::size_t>(b.nv);
   const Eigen::Vector3d p00 = bottom[0], p10 = bottom[nu], p01 = top[0], p11 = top[nu];

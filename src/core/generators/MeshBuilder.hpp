@@ -27,7 +27,7 @@ class MeshBuilder {
   int add_group(std::string_view name);
   // Adds the quadrilateral a-b-c-d (counter-clockwise about its normal). Repeated consecutive
   // nodes are removed: three distinct nodes give a triangle, fewer give nothing (a fully collapsed
-  // cell of a degenerate patch). Throws std::logic_error on a twisted or zero-area element (a bug).
+  // cell of a degenerate patch). Throws InternalError (FLEXWAVE_CHECK) on a twisted or zero-area element (a bug).
   void add_quad(int a, int b, int c, int d, int group);
 
   SurfaceMesh finish() &&;
