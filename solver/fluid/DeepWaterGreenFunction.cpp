@@ -59,9 +59,9 @@ void DeepWaterFrequency::wave_part(double z, const Eigen::Ref<const Eigen::Array
                                    Eigen::Ref<Eigen::ArrayXcd> dz,
                                    Eigen::Ref<Eigen::ArrayXcd> dzeta) const {
   const Eigen::Index n = r.size();
-  if (zeta.size() != n || value.size() != n || radial.size() != n || dz.size() != n ||
-      dzeta.size() != n)
-    throw std::invalid_argument("deep-water wave_part: r, zeta and the results differ in size");
+  FLEXWAVE_CHECK(zeta.size() == n && value.size() == n && radial.size() == n && dz.size() == n &&
+                     dzeta.size() == n,
+                 "deep-water wave_part: r, zeta and the results differ in size");
   constexpr int kChunk = 256;
   Eigen::Array<double, Eigen::Dynamic, 1, 0, kChunk, 1> bx, by;
   Eigen::Array<cd, Eigen::Dynamic, 1, 0, kChunk, 1> bf, bfx;
@@ -94,8 +94,8 @@ void DeepWaterFrequency::wave_part_integrals(const Eigen::Vector3d& x,
                                              std::span<const double> weights,
                                              const Eigen::Vector3d& normal, cd& source,
                                              cd& dipole) const {
-  if (points.size() != weights.size())
-    throw std::invalid_argument("deep-water wave_part_integrals: points and weights differ");
+  FLEXWAVE_CHECK(points.size() == weights.size(),
+                 "deep-water wave_part_integrals: points and weights differ");
   const double k = k_;
   source = 0.0;
   dipole = 0.0;

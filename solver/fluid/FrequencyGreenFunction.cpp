@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/Error.hpp"
+
 namespace flexwave {
 
 void FrequencyGreenFunction::incident_wave(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
@@ -10,8 +12,8 @@ void FrequencyGreenFunction::incident_wave(const Eigen::Ref<const Eigen::Matrix3
                                            double heading, Eigen::Ref<Eigen::VectorXcd> potential,
                                            Eigen::Ref<Eigen::VectorXcd> normal_derivative) const {
   const Eigen::Index n = points.cols();
-  if (normals.cols() != n || potential.size() != n || normal_derivative.size() != n)
-    throw std::invalid_argument("incident_wave: points, normals and results differ in size");
+  FLEXWAVE_CHECK(normals.cols() == n && potential.size() == n && normal_derivative.size() == n,
+                 "incident_wave: points, normals and results differ in size");
   if (!has_wave_part()) {
     potential.setZero();
     normal_derivative.setZero();

@@ -82,7 +82,7 @@ class FrequencyGreenFunction {
   // depths zeta(b), b < r.size(), in the cylindrical form above: value G_w, radial =
   // (1/R) dG_w/dR (1/m^3; 0 at R = 0), dz = dG_w/dz and dzeta = dG_w/dzeta. One call per batch
   // (the panel solver's one-point pairs of a row). value, radial, dz and dzeta must have the size
-  // of r (std::invalid_argument otherwise).
+  // of r (InternalError otherwise: a broken contract of the caller).
   virtual void wave_part(double z, const Eigen::Ref<const Eigen::ArrayXd>& r,
                          const Eigen::Ref<const Eigen::ArrayXd>& zeta,
                          Eigen::Ref<Eigen::ArrayXcd> value, Eigen::Ref<Eigen::ArrayXcd> radial,
@@ -104,7 +104,7 @@ class FrequencyGreenFunction {
   // normals (3 x n): phi_I (m^2/s per m of amplitude) and dphi_I/dn =
   // phi_I (i k (n_x cos beta + n_y sin beta) + n_z d ln Z/dz) (m/s per m); both zero without a
   // wave part. A gradient component: pass that axis as the normal. potential and
-  // normal_derivative must have n rows (std::invalid_argument otherwise).
+  // normal_derivative must have n rows (InternalError otherwise).
   void incident_wave(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
                      const Eigen::Ref<const Eigen::Matrix3Xd>& normals, double heading,
                      Eigen::Ref<Eigen::VectorXcd> potential,

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/Error.hpp"
 #include "solver/fluid/DeepWaterGreenFunction.hpp"
 #include "solver/fluid/DeepWaterKernel.hpp"
 #include "support/TestSupport.hpp"
@@ -107,7 +108,7 @@ TEST(DeepWaterGreenFunction, WavePartFormsAgreeWithTheKernelAndAreReciprocal) {
   }
   Eigen::ArrayXcd short_array(n - 1);
   EXPECT_THROW(green->wave_part(x.z(), r, zeta, short_array, radial, dz, dzeta),
-               std::invalid_argument);
+               flexwave::InternalError);
   EXPECT_THROW(green->wave_part(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0)),
                std::domain_error);
 }
@@ -158,5 +159,5 @@ TEST(DeepWaterGreenFunction, IncidentWaveClosedFormAndNormalDerivative) {
   }
   Eigen::VectorXcd short_vector(2);
   EXPECT_THROW(green->incident_wave(points, normals, beta, short_vector, dphi),
-               std::invalid_argument);
+               flexwave::InternalError);
 }
