@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/NearestName.hpp"
 
 namespace flexwave {
 namespace {
@@ -60,6 +61,15 @@ const toml::node* CaseTableReader::node(const std::string& key) {
 }
 
 void CaseTableReader::missing(const std::string& key, const std::string& fix) const {
+  // A key of the table that is not one of this section's and is a typing mistake away from the
+  // missing one is most likely it: name that key rather than the missing one.
+  for (const auto& [k, v] : t_) {
+    const std::string given(k.str());
+    if (allowed_.count(given) || has_case_key(schema_section_, given)) continue;
+    if (!nearest_name(given, {key}).empty())
+      throw InputError(where(&v), key_name(given) + " is unknown",
+                       "did you mean '" + key + "'? (" + key_name(key) + " is missing)");
+  }
   throw InputError(where(), key_name(key) + " is missing", fix);
 }
 
@@ -276,8 +286,12 @@ void CaseTableReader::finish() const {
     const std::string key(k.str());
     if (!allowed_.count(key)) {
       std::vector<std::string> a(allowed_.begin(), allowed_.end());
+      const std::string meant = nearest_name(key, a);
       throw InputError(where(&v), key_name(key) + " is unknown",
-                       a.empty() ? "remove it" : "remove it or use one of: " + join(a));
+                       a.empty()       ? "remove it"
+                       : meant.empty() ? "remove it or use one of: " + join(a)
+                                       : "did you mean '" + meant +
+                                             "'? (the keys of this table: " + join(a) + ")");
     }
   }
 }

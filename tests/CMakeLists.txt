@@ -69,6 +69,21 @@ flexwave_e2e_test(e2e.bad_case_exit_code CODE 2
   EXPECT "bad_unknown_key.toml:[0-9]+: \\[structure\\] key 'lenght' is unknown"
   COMMAND flexwave modes ${CMAKE_CURRENT_SOURCE_DIR}/e2e/bad_unknown_key.toml)
 set_tests_properties(e2e.bad_case_exit_code PROPERTIES LABELS "e2e")
+# Command-line mistakes: exit code 2 (bad input, as the README says) and the unknown command or
+# option named with the nearest valid one; no command at all; --help still exits 0.
+flexwave_e2e_test(e2e.cli_unknown_command CODE 2
+  EXPECT "unknown command 'solve' \\(the commands: run, modes" COMMAND flexwave solve)
+flexwave_e2e_test(e2e.cli_misspelt_command CODE 2
+  EXPECT "unknown command 'hydrostatic'; did you mean 'hydrostatics'\\?" COMMAND flexwave hydrostatic)
+flexwave_e2e_test(e2e.cli_unknown_option CODE 2
+  EXPECT "unknown option '--outt' of 'flexwave run'; did you mean '--out'\\?"
+  COMMAND flexwave run --outt x)
+flexwave_e2e_test(e2e.cli_no_command CODE 2 EXPECT "A subcommand is required" COMMAND flexwave)
+flexwave_e2e_test(e2e.cli_option_without_value CODE 2
+  EXPECT "--period: 1 required FLOAT missing" COMMAND flexwave render --period)
+flexwave_e2e_test(e2e.cli_help CODE 0 EXPECT "Subcommands:" COMMAND flexwave --help)
+set_tests_properties(e2e.cli_unknown_command e2e.cli_misspelt_command e2e.cli_unknown_option
+  e2e.cli_no_command e2e.cli_option_without_value e2e.cli_help PROPERTIES LABELS "e2e")
 # Every case directory runs (rigid ones are quick; the cylinder is a full shell model).
 foreach(case box halfcylinder hemisphere cylinder)
   flexwave_e2e_test(e2e.modes_${case} EXPECT "weight/buoyancy: .*PASSED"

@@ -2,6 +2,7 @@
 // Only this file turns exceptions into exit codes: 0 ok, 1 a check failed, 2 bad input,
 // 3 numerical failure, 4 internal error.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "cli/commands/CompareCommand.hpp"
 #include "cli/commands/RenderCommand.hpp"
 #include "core/Error.hpp"
+#include "core/NearestName.hpp"
 #include "core/Version.hpp"
 #include "io/CaseReader.hpp"
 #include "io/CaseSchema.hpp"
@@ -163,6 +165,53 @@ int run_case_command(const CaseCommands& all) {
   return 0;
 }
 
+// The names of the commands of app.
+std::vector<std::string> command_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  return names;
+}
+
+// For a command-line mistake: the unknown command or option that argv holds, with the nearest
+// valid one ("" when argv's command and options are all known).
+std::string unknown_argument_hint(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return {};
+  const std::string given = argv[1];
+  const std::vector<std::string> commands = command_names(app);
+  if (std::find(commands.begin(), commands.end(), given) == commands.end()) {
+    const std::string meant = flexwave::nearest_name(given, commands);
+    std::string all;
+    for (const auto& c : commands) all += (all.empty() ? "" : ", ") + c;
+    return "unknown command '" + given + "'" +
+           (meant.empty() ? "" : "; did you mean '" + meant + "'?") + " (the commands: " + all + ")";
+  }
+  std::vector<std::string> options;
+  for (const CLI::Option* o : app.get_subcommand(given)->get_options())
+    for (const std::string& n : o->get_lnames()) options.push_back("--" + n);
+  for (int i = 2; i < argc; ++i) {
+    const std::string a(argv[i]);
+    const std::string name = a.substr(0, a.find('='));
+    if (a.rfind("--", 0) != 0 || name == "--help" ||
+        std::find(options.begin(), options.end(), name) != options.end())
+      continue;
+    const std::string meant = flexwave::nearest_name(name, options);
+    return "unknown option '" + name + "' of 'flexwave " + given + "'" +
+           (meant.empty() ? "" : "; did you mean '" + meant + "'?");
+  }
+  return {};
+}
+
+// A command-line mistake: the parser's message, the unknown command or option with the nearest
+// valid one, and exit code 2 (bad input) as for every other input error. Help and --version
+// print and exit 0.
+int report_parse_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  if (e.get_exit_code() == 0) return app.exit(e);
+  const std::string hint = unknown_argument_hint(app, argc, argv);
+  std::fprintf(stderr, "flexwave: error: %s\n", hint.empty() ? e.what() : hint.c_str());
+  std::fprintf(stderr, "Run 'flexwave --help' or 'flexwave COMMAND --help' for the usage.\n");
+  return 2;
+}
+
 // The exit code of the exception being handled, after printing it.
 int report_current_exception() {
   try {
@@ -202,7 +251,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return report_parse_error(app, e, argc, argv);
   }
   try {
     if (const std::string text = printed_text(print); !text.empty()) {

@@ -15,6 +15,7 @@
 
 using flexwave::InputError;
 using testing::HasSubstr;
+using testing::Not;
 
 namespace {
 
@@ -58,7 +59,18 @@ TEST(CaseReader, UnknownKeyNamesFileLineKeyAndAllowedKeys) {
       parse_error(replaced(flexwave::default_case_toml(), "beam = 7.3152", "beem = 7.3152"));
   EXPECT_THAT(msg, HasSubstr("case.toml:"));
   EXPECT_THAT(msg, HasSubstr("[structure] key 'beem' is unknown"));
-  EXPECT_THAT(msg, HasSubstr("beam"));  // the allowed keys are listed
+  EXPECT_THAT(msg, HasSubstr("did you mean 'beam'?"));
+  EXPECT_THAT(msg, HasSubstr("depth"));  // the allowed keys are listed
+}
+
+// A typing mistake in a required key: the mistyped key is named, with the one it likely means,
+// not the required key as missing.
+TEST(CaseReader, TypoOfARequiredKeyNamesTheKeyMeant) {
+  const std::string msg =
+      parse_error(replaced(flexwave::default_case_toml(), "name = \"barge\"", "nmae = \"barge\""));
+  EXPECT_THAT(msg, HasSubstr("key 'nmae' is unknown"));
+  EXPECT_THAT(msg, HasSubstr("did you mean 'name'?"));
+  EXPECT_THAT(msg, Not(HasSubstr("case.toml: key 'name' is missing")));
 }
 
 TEST(CaseReader, UnknownTopLevelTable) {
