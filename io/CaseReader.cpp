@@ -2,7 +2,9 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -232,17 +234,54 @@ void read_fluid(Reader& top, CaseSpec& c, const Path& base_dir) {
   r.finish();
 }
 
+// A number in a message, as short as it can be (%.10g).
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 std::vector<double> read_period_range(Reader& p) {
   const double a = p.number("start");
   const double b = p.number("stop");
   const double h = p.number("step");
   p.finish();
   if (b < a) throw InputError(p.where(), "[waves.periods] stop < start", "give start <= stop");
-  const int n = static_cast<int>(std::floor((b - a) / h + 1e-9)) + 1;
-  if (n > 100000) throw InputError(p.where(), "[waves.periods] gives more than 100000 periods");
+  // The count in floating point first: a tiny step would overflow an int.
+  const double count = std::floor((b - a) / h + 1e-9) + 1;
+  if (!(count <= 100000))
+    throw InputError(p.where(),
+                     "[waves.periods] gives " + short_number(count) + " periods (more than 100000)",
+                     "give a larger step");
+  const int n = static_cast<int>(count);
   std::vector<double> periods;
   for (int i = 0; i < n; ++i) periods.push_back(a + h * i);
   return periods;
+}
+
+// No value of a period or heading list twice, nor two within `tolerance` (relative, and absolute
+// below 1) of each other, after reducing by `period` when given (headings 0 and 360 deg are one
+// heading): each would be solved twice and the tables' rows would be ambiguous. Sorted
+// neighbours are compared (and, with a period, the last against the first).
+void reject_repeated(const std::vector<double>& values, double tolerance, double period,
+                     const std::string& what, const std::string& where) {
+  std::vector<std::pair<double, std::size_t>> v;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    v.emplace_back(period > 0 ? values[i] - period * std::floor(values[i] / period) : values[i], i);
+  std::sort(v.begin(), v.end());
+  for (std::size_t k = 0; k + 1 < v.size() + (period > 0 && v.size() > 1 ? 1 : 0); ++k) {
+    const auto& [x, i] = v[k];
+    const auto& [y, j] = v[(k + 1) % v.size()];
+    const double d = k + 1 < v.size() ? y - x : y - x + period;
+    if (d > tolerance * std::max(1.0, std::abs(x))) continue;
+    const auto [first, second] = std::minmax(i, j);
+    throw InputError(where,
+                     "[waves] " + what + " " + short_number(values[first]) + " (entry " +
+                         std::to_string(first + 1) + ") and " + short_number(values[second]) +
+                         " (entry " + std::to_string(second + 1) + ") are the same" +
+                         (d > 0 ? " to within " + short_number(tolerance) + " relative" : ""),
+                     "give each of the " + what + " once");
+  }
 }
 
 void read_waves(Reader& top, CaseSpec& c) {
@@ -257,6 +296,8 @@ void read_waves(Reader& top, CaseSpec& c) {
     c.periods = r.numbers("periods");
   }
   c.headings_deg = r.numbers("headings");
+  reject_repeated(c.periods, 1e-6, 0.0, "periods", r.where(r.node("periods")));
+  reject_repeated(c.headings_deg, 1e-6, 360.0, "headings", r.where(r.node("headings")));
   r.finish();
 }
 

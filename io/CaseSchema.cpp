@@ -208,12 +208,14 @@ void add_fluid_and_waves(std::vector<KeyDecl>& v) {
                      "double: zgetrf throughout"));
   v.push_back(with_example(with_range(key("waves", "periods", KeyType::numbers, "s", Required{},
                                           "wave periods: an array, or a table { start, stop, "
-                                          "step } ([waves.periods])"),
+                                          "step } ([waves.periods]); each once (no two within "
+                                          "1e-6 relative), at most 100000"),
                                       kPositive),
                            "{ start = 2.0, stop = 18.0, step = 1.0 }"));
   v.push_back(
       with_example(with_range(key("waves", "headings", KeyType::numbers, "deg", Required{},
-                                  "wave headings: 0 = waves towards +x, counter-clockwise about z"),
+                                  "wave headings: 0 = waves towards +x, counter-clockwise about "
+                                  "z; each once (0 and 360 are one heading)"),
                               kHeading),
                    "[0.0, 30.0, 45.0, 90.0]"));
   for (const char* k : {"start", "stop", "step"})

@@ -303,6 +303,33 @@ TEST(CaseReader, ZeroOrNegativePeriod) {
       HasSubstr("[waves.periods] key 'start' = 0 is out of range"));
 }
 
+// A period or heading given twice (or within 1e-6 of another, or 0 and 360 deg) is an error of
+// the case file, before any solve; so is a period range too fine to count.
+TEST(CaseReader, RepeatedPeriodsAndHeadingsAndOverfinePeriodRanges) {
+  const std::string base = flexwave::default_case_toml();
+  const std::string periods = "periods = { start = 2.0, stop = 18.0, step = 0.5 }";
+  const std::string headings = "headings = [0.0, 30.0, 45.0, 90.0]";
+  EXPECT_THAT(parse_error(replaced(base, periods, "periods = [10.0, 8.0, 10.0]")),
+              HasSubstr("[waves] periods 10 (entry 1) and 10 (entry 3) are the same"));
+  const std::string near = parse_error(replaced(base, periods, "periods = [10.0, 10.000001]"));
+  EXPECT_THAT(near, HasSubstr("periods 10 (entry 1) and 10.000001 (entry 2) are the same to "
+                              "within 1e-06 relative"));
+  EXPECT_THAT(near, HasSubstr("case.toml:"));
+  EXPECT_THAT(near, HasSubstr("give each of the periods once"));
+  EXPECT_EQ(parse_error(replaced(base, periods, "periods = [5.0, 10.0, 10.0001]")), "");
+  EXPECT_THAT(parse_error(replaced(base, headings, "headings = [0.0, 30.0, 360.0]")),
+              HasSubstr("headings 0 (entry 1) and 360 (entry 3) are the same"));
+  EXPECT_THAT(parse_error(replaced(base, headings, "headings = [359.9999999, 45.0, 0.0]")),
+              HasSubstr("headings 359.9999999 (entry 1) and 0 (entry 3) are the same"));
+  EXPECT_THAT(parse_error(replaced(base, headings, "headings = [-90.0, 270.0]")),
+              HasSubstr("headings -90 (entry 1) and 270 (entry 2) are the same"));
+  EXPECT_EQ(parse_error(replaced(base, headings, "headings = [-90.0, 30.0, 90.0, 180.0]")), "");
+  const std::string fine = parse_error(
+      replaced(base, periods, "periods = { start = 2.0, stop = 18.0, step = 1e-9 }"));
+  EXPECT_THAT(fine, HasSubstr("[waves.periods] gives 1.6e+10 periods (more than 100000)"));
+  EXPECT_THAT(fine, HasSubstr("give a larger step"));
+}
+
 TEST(CaseReader, HydrostaticsKeys) {
   // Defaults without the table; the four keys read; bad values and unknown keys name the key.
   const std::string base = flexwave::default_case_toml();
