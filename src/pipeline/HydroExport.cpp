@@ -6,6 +6,7 @@
 
 #include "io/NetcdfWriter.hpp"
 #include "pipeline/CaseModels.hpp"
+#include "pipeline/HydroStage.hpp"
 
 namespace flexwave {
 namespace {
@@ -100,6 +101,25 @@ HydroExportFiles write_hydro_exports(HydroDatabase db, const std::filesystem::pa
                       ", NetCDF " + nc_path.string() + " (" + std::to_string(db.modes()) +
                       " modes, rigid modes about the CG)");
   return out;
+}
+
+HydroDatabase database_of_hydro(const CaseSpec& c, const HydroOutcome& h) {
+  HydroDatabase db = database_of_case(c, h.summary.displaced, h.summary.centre_of_gravity, 0);
+  db.periods.clear();
+  db.wavenumbers.clear();
+  for (const HydroPeriodResult& f : h.frequencies) {
+    if (!f.solved) continue;
+    add_period(db, c, f.period);
+    db.added_mass.push_back(f.added_mass);
+    db.damping.push_back(f.damping);
+    db.excitation_pressure.push_back(f.excitation_pressure);
+    db.excitation_haskind.push_back(f.excitation_haskind);
+    db.excitation_froude_krylov.push_back(f.excitation_froude_krylov);
+    if (!c.headings_deg.empty()) db.motion.push_back(f.motion);
+  }
+  db.mass = h.mass;
+  db.restoring = h.restoring;
+  return db;
 }
 
 HydroDatabase database_of_response(const CaseSpec& c, const ModesOutcome& m,

@@ -23,6 +23,8 @@
 
 namespace flexwave {
 
+struct HydroOutcome;  // pipeline/HydroStage.hpp
+
 // The database's fixed part from the case and its geometry: names, rho, g, CG, volume, B, Awp,
 // lid; the reference point is the origin (what the stages compute about).
 HydroDatabase database_of_case(const CaseSpec& c, const DisplacedVolume& dv,
@@ -33,6 +35,10 @@ HydroDatabase database_of_case(const CaseSpec& c, const DisplacedVolume& dv,
 // G^T M G, forces G^T X and motions G^-1 xi. Exact for A, B, X, motions and the mass; for C exact
 // when weight and buoyancy balance (the stages' equilibrium check).
 void move_reference_point(HydroDatabase& db, const Eigen::Vector3d& p);
+
+// `flexwave hydro`'s database: A, B, the exciting forces and (with headings) the motions of the
+// solved periods, the rigid-body mass and restoring matrices.
+HydroDatabase database_of_hydro(const CaseSpec& c, const HydroOutcome& h);
 
 // `flexwave run`'s database: the fluid path's A, B, exciting forces and normal coordinates at the
 // solved periods, m and C of the response, structural damping and modal stiffness as external

@@ -5,13 +5,13 @@
 #include <complex>
 #include <cstdio>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "core/DisplacedVolume.hpp"
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
-#include "io/JsonWriter.hpp"
-#include "io/TableWriter.hpp"
+#include "io/HydroTablesWriter.hpp"
 #include "pipeline/CaseModels.hpp"
 #include "pipeline/Format.hpp"
 #include "pipeline/HydroExport.hpp"
@@ -28,42 +28,17 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kModes = 6;
 const char* const kModeNames[kModes] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+const char* const kStage = "hydro";
 
 bool rotation(int i) { return i >= 3; }  // 0-based mode index
 
-// Units of the entries of the 6 x 6 matrices and of the per-mode vectors (i, j 0-based).
-std::string mass_unit(int i, int j) {
-  const int r = static_cast<int>(rotation(i)) + static_cast<int>(rotation(j));
-  return r == 0 ? "kg" : r == 1 ? "kg m" : "kg m^2";
-}
-std::string damping_unit(int i, int j) {
-  const int r = static_cast<int>(rotation(i)) + static_cast<int>(rotation(j));
-  return r == 0 ? "N s/m" : r == 1 ? "N s" : "N m s";
-}
-std::string restoring_unit(int i, int j) {
-  const int r = static_cast<int>(rotation(i)) + static_cast<int>(rotation(j));
-  return r == 0 ? "N/m" : r == 1 ? "N" : "N m";
-}
-std::string force_unit(int i) { return rotation(i) ? "N m/m" : "N/m"; }
-std::string rao_unit(int i) { return rotation(i) ? "deg/m" : "m/m"; }
-
 using detail::fmt;
-
-// The worst value of a check over the frequency loop, with where it occurred.
-struct Worst {
-  double value = 0.0;
-  int i = 0, j = 0;  // 1-based modes (j: the second mode of a pair, or 0)
-  double period = 0.0, heading_deg = 0.0;
-  void update(double v, int mode_i, int mode_j, double t, double h) {
-    if (v > value) *this = Worst{v, mode_i, mode_j, t, h};
-  }
-};
 
 // max over pairs i < j of |A_ij - A_ji| / max(sqrt|A_ii A_jj|, floor_ij): the asymmetry measured
 // against the diagonal (dimensionally consistent for mixed units), floor_ij = 1e-3 s
 // sqrt(M_ii M_jj) so that modes with (almost) no hydrodynamic coefficient (yaw of a body of
 // revolution) do not divide by zero.
-void asymmetry(const Eigen::MatrixXd& a, const Matrix6d& m, double s, double t, Worst& w) {
+void asymmetry(const Eigen::MatrixXd& a, const Matrix6d& m, double s, double t, HydroCheck& w) {
   for (int i = 0; i < kModes; ++i)
     for (int j = i + 1; j < kModes; ++j) {
       const double diag = std::sqrt(std::abs(a(i, i) * a(j, j)));
@@ -78,6 +53,7 @@ struct MassSource {
   std::string source;  // for the summary: where the mass came from
 };
 
+// The rigid body's mass properties: [rigid_body] (mass absent = rho V) or the shell model's.
 MassSource mass_properties_of(const CaseSpec& c, const DisplacedVolume& v, Log& log) {
   MassSource m;
   if (c.rigid) {
@@ -95,346 +71,379 @@ MassSource mass_properties_of(const CaseSpec& c, const DisplacedVolume& v, Log& 
   m.inertia.centre_of_gravity = p.centre_of_gravity;
   m.inertia.inertia_cog = 0.5 * (p.inertia_cog + p.inertia_cog.transpose());
   m.source = "shell model (flexible case: six rigid modes only)";
-  log.info("hydro", "flexible case: rigid-body hydrodynamics with the shell model's mass (" +
-                        std::to_string(model.mesh.element_count()) + " elements, " +
-                        fmt("%.2f", w.seconds()) + " s); flexible modes are not included");
+  log.info(kStage, "flexible case: rigid-body hydrodynamics with the shell model's mass (" +
+                       std::to_string(model.mesh.element_count()) + " elements, " +
+                       fmt("%.2f", w.seconds()) + " s); flexible modes are not included");
   return m;
 }
 
-}  // namespace
+// The wetted panels, their interior lid and the displaced volume of the fluid mesh.
+struct FluidGeometry {
+  PanelMesh mesh;
+  std::vector<PanelGeometry> lid;
+  DisplacedVolume displaced;
+  double body_size = 0.0;  // m
+};
 
-HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out_dir, Log& log,
-                             const HydroStageOptions& opt) {
-  const std::string stage = "hydro";
-  if (c.periods.empty())
-    throw InputError(c.file.string(), "the case has no wave periods",
-                     "add [waves] periods = [...] (s) or { start, stop, step }");
-  HydroOutcome out;
-  nlohmann::json& s = out.summary;
-  Stopwatch total;
-
-  // Fluid mesh, lid, displaced volume.
+// Builds the fluid geometry, sets out's panel counts and logs them.
+FluidGeometry fluid_geometry(const CaseSpec& c, Log& log, HydroOutcome& out) {
   Stopwatch watch;
   const SurfaceMesh wetted = build_fluid_mesh(c);
   const std::string source = !c.fluid.file.empty() ? c.fluid.file.filename().string()
                                                    : "generated " + c.fluid.generator + " mesh";
-  PanelMesh mesh = make_panel_mesh(wetted, source);
-  std::vector<PanelGeometry> lid;
-  if (c.fluid_lid) lid = make_interior_lid(mesh, c.fluid_lid_rings);
-  out.panels = mesh.panel_count();
-  out.lid_panels = static_cast<int>(lid.size());
-  const DisplacedVolume dv = displaced_volume(wetted);
-  const double body_size = mesh.body_size;
-  log.info(stage, "fluid mesh (" + source + "): " + std::to_string(out.panels) + " panels, " +
-                      (c.fluid_lid ? std::to_string(out.lid_panels) + " interior-lid panels"
-                                   : std::string("no interior lid ([fluid] lid = false)")) +
-                      "; displaced volume " + fmt("%.6g", dv.volume) + " m^3, waterplane area " +
-                      fmt("%.6g", dv.waterplane_area) + " m^2");
-  const double seconds_mesh = watch.seconds();
+  FluidGeometry g{make_panel_mesh(wetted, source), {}, displaced_volume(wetted), 0.0};
+  if (c.fluid_lid) g.lid = make_interior_lid(g.mesh, c.fluid_lid_rings);
+  g.body_size = g.mesh.body_size;
+  out.panels = g.mesh.panel_count();
+  out.lid_panels = static_cast<int>(g.lid.size());
+  log.info(kStage, "fluid mesh (" + source + "): " + std::to_string(out.panels) + " panels, " +
+                       (c.fluid_lid ? std::to_string(out.lid_panels) + " interior-lid panels"
+                                    : std::string("no interior lid ([fluid] lid = false)")) +
+                       "; displaced volume " + fmt("%.6g", g.displaced.volume) +
+                       " m^3, waterplane area " + fmt("%.6g", g.displaced.waterplane_area) +
+                       " m^2");
+  out.summary.seconds_mesh = watch.seconds();
+  return g;
+}
 
-  // Mass properties, restoring, equilibrium.
+// The equilibrium check's log line (a warning when it fails).
+void log_equilibrium(const HydroOutcome& out, double displaced_mass, Log& log) {
+  const HydroSummary& s = out.summary;
+  std::ostringstream m;
+  m.precision(6);
+  m << "mass " << s.mass << " kg (" << s.mass_source << "), displaced mass " << displaced_mass
+    << " kg (" << fmt("%+.3f", 100.0 * s.mass_error) << " %), G - B horizontal offset "
+    << s.horizontal_offset.norm() << " m; C33 " << out.restoring(2, 2) << " N/m, C44 "
+    << out.restoring(3, 3) << " N m, C55 " << out.restoring(4, 4) << " N m: equilibrium "
+    << (out.equilibrium_passed ? "PASSED" : "FAILED");
+  if (out.equilibrium_passed)
+    log.info(kStage, m.str());
+  else
+    log.warning(kStage, m.str() + " (the restoring matrix assumes a body in equilibrium)");
+}
+
+// Mass properties, the mass and restoring matrices about the origin and the equilibrium check
+// (weight = buoyancy within 0.1 %, G above B within 1e-3 of the body size, C44, C55 > 0).
+void set_equilibrium(const CaseSpec& c, const FluidGeometry& g, Log& log, HydroOutcome& out) {
+  const DisplacedVolume& dv = g.displaced;
   const MassSource ms = mass_properties_of(c, dv, log);
-  const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  out.mass = rigid_mass_matrix(ms.inertia, origin);
+  out.mass = rigid_mass_matrix(ms.inertia, Eigen::Vector3d::Zero());
   ClassicalRestoringInput ri;
   ri.displaced = dv;
   ri.mass = ms.inertia.mass;
   ri.centre_of_gravity = ms.inertia.centre_of_gravity;
   ri.water_density = c.water_density;
   ri.gravity = c.gravity;
-  ri.reference_point = origin;
+  ri.reference_point = Eigen::Vector3d::Zero();
   out.restoring = classical_restoring(ri);
+  HydroSummary& s = out.summary;
+  s.mass = ms.inertia.mass;
+  s.mass_source = ms.source;
+  s.centre_of_gravity = ms.inertia.centre_of_gravity;
+  s.displaced = dv;
   const double displaced_mass = c.water_density * dv.volume;
-  const double mass_error = (ms.inertia.mass - displaced_mass) / displaced_mass;
-  const Eigen::Vector2d offset =
-      ms.inertia.centre_of_gravity.head<2>() - dv.centre_of_buoyancy.head<2>();
-  out.equilibrium_passed = std::abs(mass_error) <= 1e-3 && offset.norm() <= 1e-3 * body_size &&
+  s.mass_error = (ms.inertia.mass - displaced_mass) / displaced_mass;
+  s.horizontal_offset = ms.inertia.centre_of_gravity.head<2>() - dv.centre_of_buoyancy.head<2>();
+  out.equilibrium_passed = std::abs(s.mass_error) <= 1e-3 &&
+                           s.horizontal_offset.norm() <= 1e-3 * g.body_size &&
                            out.restoring(3, 3) > 0.0 && out.restoring(4, 4) > 0.0;
-  {
-    std::ostringstream m;
-    m.precision(6);
-    m << "mass " << ms.inertia.mass << " kg (" << ms.source << "), displaced mass "
-      << displaced_mass << " kg (" << fmt("%+.3f", 100.0 * mass_error)
-      << " %), G - B horizontal offset " << offset.norm() << " m; C33 " << out.restoring(2, 2)
-      << " N/m, C44 " << out.restoring(3, 3) << " N m, C55 " << out.restoring(4, 4)
-      << " N m: equilibrium " << (out.equilibrium_passed ? "PASSED" : "FAILED");
-    if (out.equilibrium_passed)
-      log.info(stage, m.str());
-    else
-      log.warning(stage, m.str() + " (the restoring matrix assumes a body in equilibrium)");
+  log_equilibrium(out, displaced_mass, log);
+}
+
+// What every period shares: the solver with its Rankine matrices, the rigid-mode normals, the
+// headings (rad), the mass and restoring matrices.
+struct PeriodContext {
+  const PanelSolver& solver;
+  const Eigen::MatrixXd& normals;
+  const std::vector<double>& headings;
+  const HydroOutcome& out;
+  const HydroStageOptions& opt;
+};
+
+// One period (one scheduler task): the panel solution, the rigid-body motions, the callback.
+HydroPeriodResult solve_period(const PeriodContext& x, const FrequencyTask& t) {
+  HydroPeriodResult p;
+  p.period = t.period;
+  p.omega = t.omega;
+  const FrequencyResult r = x.solver.solve(t.omega, x.normals, x.headings);
+  p.added_mass = r.added_mass;
+  p.damping = r.damping;
+  p.excitation_pressure = r.excitation_pressure;
+  p.excitation_haskind = r.excitation_haskind;
+  p.excitation_froude_krylov = r.excitation_froude_krylov;
+  p.reciprocal_condition_fluid = r.reciprocal_condition;
+  p.refinement_sweeps = r.refinement_sweeps;
+  p.double_factorisations = r.double_factorisations;
+  p.seconds_assembly = r.seconds_assembly;
+  p.seconds_factorisation = r.seconds_factorisation;
+  p.seconds_solution = r.seconds_solution;
+  if (!x.headings.empty()) {
+    Stopwatch mw;
+    MotionEquation eq;
+    eq.omega = t.omega;
+    eq.mass = x.out.mass;
+    eq.added_mass = r.added_mass;
+    eq.damping = r.damping;
+    eq.restoring = x.out.restoring;
+    eq.excitation = r.excitation_pressure;
+    const MotionResult m = solve_motion(eq);
+    p.motion = m.response;
+    p.reciprocal_condition_motion = m.reciprocal_condition;
+    p.seconds_motion = mw.seconds();
   }
+  if (x.opt.on_frequency) x.opt.on_frequency({t.period, t.omega, &x.solver.mesh(), &r, &p.motion});
+  p.solved = true;
+  return p;
+}
 
-  // Frequency-independent Rankine influence matrices.
-  watch = Stopwatch();
-  const PanelSolver solver(std::move(mesh), panel_options(c), std::move(lid));
-  const Eigen::MatrixXd normals = solver.rigid_mode_normals(origin);
-  const double seconds_rankine = watch.seconds();
-  log.info(stage, "Rankine influence matrices in " + fmt("%.2f", seconds_rankine) + " s");
-
+// Every period through the frequency scheduler (a failed period is logged and left unsolved).
+// Throws NumericalError when every period fails.
+void solve_periods(const CaseSpec& c, const PanelSolver& solver, const HydroStageOptions& opt,
+                   Log& log, HydroOutcome& out) {
+  const Eigen::MatrixXd normals = solver.rigid_mode_normals(Eigen::Vector3d::Zero());
   std::vector<double> headings;
   for (double h : c.headings_deg) headings.push_back(h * kPi / 180.0);
-  const int nh = static_cast<int>(headings.size());
-  const int nf = static_cast<int>(c.periods.size());
+  const std::vector<FrequencyTask> tasks = tasks_for_periods(c.periods);
+  out.frequencies.resize(tasks.size());
+  for (const FrequencyTask& t : tasks) {
+    out.frequencies[static_cast<std::size_t>(t.index)].period = t.period;
+    out.frequencies[static_cast<std::size_t>(t.index)].omega = t.omega;
+  }
+  const PeriodContext x{solver, normals, headings, out, opt};
+  out.failures = run_frequency_tasks(
+      tasks,
+      [&](const FrequencyTask& t) {
+        out.frequencies[static_cast<std::size_t>(t.index)] = solve_period(x, t);
+      },
+      log, kStage);
+  if (!out.failures.empty() && out.failures.size() == tasks.size())
+    throw NumericalError(
+        "hydro: every period failed (T = " + fmt("%.6g", out.failures.front().period) +
+        " s: " + out.failures.front().message + ")");
+}
 
-  CsvTable coefficients({"omega_rad_s", "period_s", "i", "j", "added_mass", "damping",
-                         "added_mass_unit", "damping_unit"});
-  CsvTable excitation(
-      {"omega_rad_s", "period_s", "heading_deg", "mode", "re", "im", "method", "unit"});
-  CsvTable rao({"omega_rad_s", "period_s", "heading_deg", "mode", "abs", "phase_deg", "unit"});
+// The solver's conditioning, refinement and timing over the solved periods.
+void add_solver_statistics(HydroOutcome& out) {
+  HydroSummary& s = out.summary;
+  for (const HydroPeriodResult& p : out.frequencies) {
+    if (!p.solved) continue;
+    s.seconds_assembly += p.seconds_assembly;
+    s.seconds_factorisation += p.seconds_factorisation;
+    s.seconds_solution += p.seconds_solution;
+    s.seconds_motion += p.seconds_motion;
+    s.min_rcond_influence = std::min(s.min_rcond_influence, p.reciprocal_condition_fluid);
+    s.min_rcond_motion = std::min(s.min_rcond_motion, p.reciprocal_condition_motion);
+    s.max_refinement_sweeps = std::max(s.max_refinement_sweeps, p.refinement_sweeps);
+    s.double_fallbacks += p.double_factorisations;
+  }
+}
 
-  // Force scales for the Haskind check: rho g Awp (N/m) and rho g Awp L (N m/m).
-  const double force_scale = c.water_density * c.gravity * dv.waterplane_area;
-  Worst haskind, asym_a, asym_b;
-  nlohmann::json haskind_by_period = nlohmann::json::array();
-  double seconds_assembly = 0, seconds_factorisation = 0, seconds_solution = 0, seconds_motion = 0;
-  double min_rcond_fluid = 1.0, min_rcond_motion = 1.0;
-  int max_refinement_sweeps = 0, double_factorisations = 0;
-  int longest = 0;
-  for (int k = 1; k < nf; ++k)
-    if (c.periods[static_cast<std::size_t>(k)] > c.periods[static_cast<std::size_t>(longest)])
-      longest = k;
-  nlohmann::json long_heave = nlohmann::json::array(), long_force = nlohmann::json::array();
-
-  log.begin_loop(stage);
-  for (int k = 0; k < nf; ++k) {
-    const double t = c.periods[static_cast<std::size_t>(k)];
-    const double w = 2.0 * kPi / t;
-    const FrequencyResult r = solver.solve(w, normals, headings);
-    seconds_assembly += r.seconds_assembly;
-    seconds_factorisation += r.seconds_factorisation;
-    seconds_solution += r.seconds_solution;
-    min_rcond_fluid = std::min(min_rcond_fluid, r.reciprocal_condition);
-    max_refinement_sweeps = std::max(max_refinement_sweeps, r.refinement_sweeps);
-    double_factorisations += r.double_factorisations;
-
-    for (int i = 0; i < kModes; ++i)
-      for (int j = 0; j < kModes; ++j)
-        coefficients.add_row({w, t, static_cast<long long>(i + 1), static_cast<long long>(j + 1),
-                              r.added_mass(i, j), r.damping(i, j), mass_unit(i, j),
-                              damping_unit(i, j)});
-    asymmetry(r.added_mass, out.mass, 1.0, t, asym_a);
-    asymmetry(r.damping, out.mass, w, t, asym_b);
-
-    Worst haskind_here;
-    for (int h = 0; h < nh; ++h) {
+// The checks over the solved periods: Haskind vs pressure (relative to the entry itself, floored
+// at 1e-3 of the hydrostatic force scale rho g Awp, times L for moments, so that forces that
+// vanish by symmetry do not count) overall and per period, and the asymmetry of A and B.
+void add_checks(const CaseSpec& c, const FluidGeometry& g, HydroOutcome& out) {
+  HydroSummary& s = out.summary;
+  const double force_scale = c.water_density * c.gravity * g.displaced.waterplane_area;
+  for (const HydroPeriodResult& p : out.frequencies) {
+    if (!p.solved) continue;
+    asymmetry(p.added_mass, out.mass, 1.0, p.period, s.added_mass_asymmetry);
+    asymmetry(p.damping, out.mass, p.omega, p.period, s.damping_asymmetry);
+    HydroCheck here;
+    for (Eigen::Index h = 0; h < p.excitation_pressure.cols(); ++h) {
       const double hd = c.headings_deg[static_cast<std::size_t>(h)];
       for (int i = 0; i < kModes; ++i) {
-        const std::complex<double> xp = r.excitation_pressure(i, h),
-                                   xh = r.excitation_haskind(i, h);
-        excitation.add_row({w, t, hd, static_cast<long long>(i + 1), xp.real(), xp.imag(),
-                            std::string("pressure"), force_unit(i)});
-        excitation.add_row({w, t, hd, static_cast<long long>(i + 1), xh.real(), xh.imag(),
-                            std::string("haskind"), force_unit(i)});
-        // Relative to the entry itself, floored at 1e-3 of the hydrostatic force scale so that
-        // forces that vanish by symmetry do not count.
-        const double floor = 1e-3 * force_scale * (rotation(i) ? body_size : 1.0);
+        const std::complex<double> xp = p.excitation_pressure(i, h),
+                                   xh = p.excitation_haskind(i, h);
+        const double floor = 1e-3 * force_scale * (rotation(i) ? g.body_size : 1.0);
         const double d = std::abs(xp - xh) / std::max(std::abs(xp), floor);
-        haskind.update(d, i + 1, 0, t, hd);
-        haskind_here.update(d, i + 1, 0, t, hd);
+        s.haskind.update(d, i + 1, 0, p.period, hd);
+        here.update(d, i + 1, 0, p.period, hd);
       }
     }
-    haskind_by_period.push_back({{"period_s", t},
-                                 {"worst_relative", haskind_here.value},
-                                 {"mode", haskind_here.i},
-                                 {"heading_deg", haskind_here.heading_deg}});
-
-    Eigen::MatrixXcd motion;
-    if (nh > 0) {
-      Stopwatch mw;
-      MotionEquation eq;
-      eq.omega = w;
-      eq.mass = out.mass;
-      eq.added_mass = r.added_mass;
-      eq.damping = r.damping;
-      eq.restoring = out.restoring;
-      eq.excitation = r.excitation_pressure;
-      const MotionResult m = solve_motion(eq);
-      motion = m.response;
-      min_rcond_motion = std::min(min_rcond_motion, m.reciprocal_condition);
-      for (int h = 0; h < nh; ++h)
-        for (int i = 0; i < kModes; ++i) {
-          const std::complex<double> x = m.response(i, h);
-          const double scale = rotation(i) ? 180.0 / kPi : 1.0;
-          rao.add_row({w, t, c.headings_deg[static_cast<std::size_t>(h)],
-                       static_cast<long long>(i + 1), scale * std::abs(x),
-                       -std::arg(x) * 180.0 / kPi, rao_unit(i)});
-        }
-      if (k == longest)
-        for (int h = 0; h < nh; ++h) {
-          long_heave.push_back(std::abs(m.response(2, h)));
-          long_force.push_back(std::abs(r.excitation_pressure(2, h)) / force_scale);
-        }
-      seconds_motion += mw.seconds();
-    }
-    if (opt.on_frequency) opt.on_frequency({t, w, &solver.mesh(), &r, &motion});
-    log.progress(stage, k + 1, nf);
+    here.period = p.period;
+    s.haskind_by_period.push_back(here);
   }
+}
 
-  // Tables.
-  watch = Stopwatch();
-  const std::filesystem::path dir = out_dir / "hydro";
-  CsvTable restoring({"i", "j", "value", "unit"}), mass({"i", "j", "value", "unit"});
-  for (int i = 0; i < kModes; ++i)
-    for (int j = 0; j < kModes; ++j) {
-      restoring.add_row({static_cast<long long>(i + 1), static_cast<long long>(j + 1),
-                         out.restoring(i, j), restoring_unit(i, j)});
-      mass.add_row({static_cast<long long>(i + 1), static_cast<long long>(j + 1), out.mass(i, j),
-                    mass_unit(i, j)});
-    }
-  if (!opt.write_tables) return out;
-  coefficients.write(dir / "coefficients.csv");
-  excitation.write(dir / "excitation.csv");
-  rao.write(dir / "rao.csv");
-  restoring.write(dir / "restoring.csv");
-  mass.write(dir / "mass.csv");
-  const double seconds_write = watch.seconds();
+// The heave RAO and heave exciting force over rho g Awp at the longest solved period.
+void add_long_period(const CaseSpec& c, const FluidGeometry& g, HydroOutcome& out) {
+  const HydroPeriodResult* longest = nullptr;
+  for (const HydroPeriodResult& p : out.frequencies)
+    if (p.solved && (!longest || p.period > longest->period)) longest = &p;
+  HydroSummary& s = out.summary;
+  s.long_period = longest->period;
+  const double force_scale = c.water_density * c.gravity * g.displaced.waterplane_area;
+  for (Eigen::Index h = 0; h < longest->motion.cols(); ++h) {
+    s.long_period_heave_rao.push_back(std::abs(longest->motion(2, h)));
+    s.long_period_heave_excitation.push_back(std::abs(longest->excitation_pressure(2, h)) /
+                                             force_scale);
+  }
+}
 
-  // summary.json
-  s["case"] = c.name;
-  s["description"] = c.description;
-  s["command"] = "hydro";
-  s["panels"] = out.panels;
-  s["lid"] = c.fluid_lid;
-  s["lid_panels"] = out.lid_panels;
-  s["periods"] = nf;
-  s["periods_s"] = c.periods;
-  s["headings_deg"] = c.headings_deg;
-  s["modes"] = nlohmann::json::array();
-  for (const char* name : kModeNames) s["modes"].push_back(name);
-  s["reference_point_m"] = detail::json_array(origin);
-  s["water_density_kg_m3"] = c.water_density;
-  s["gravity_m_s2"] = c.gravity;
-  s["mass_kg"] = ms.inertia.mass;
-  s["mass_source"] = ms.source;
-  s["cg_m"] = detail::json_array(ms.inertia.centre_of_gravity);
-  s["displaced_volume_m3"] = dv.volume;
-  s["centre_of_buoyancy_m"] = detail::json_array(dv.centre_of_buoyancy);
-  s["waterplane_area_m2"] = dv.waterplane_area;
-  s["equilibrium"] = {{"mass_error", mass_error},
-                      {"horizontal_offset_m", detail::json_array(offset)},
-                      {"passed", out.equilibrium_passed}};
-  s["restoring_diagonal"] = detail::json_array(out.restoring.diagonal());
-  s["checks"]["haskind_vs_pressure"] = {
-      {"worst_relative", haskind.value},
-      {"mode", haskind.i},
-      {"period_s", haskind.period},
-      {"heading_deg", haskind.heading_deg},
-      {"definition",
-       "|X_pressure - X_haskind| / max(|X_pressure|, 1e-3 rho g Awp (L for moments))"}};
-  s["checks"]["haskind_vs_pressure_by_period"] = haskind_by_period;
-  s["checks"]["added_mass_asymmetry"] = {
-      {"worst_relative", asym_a.value},
-      {"i", asym_a.i},
-      {"j", asym_a.j},
-      {"period_s", asym_a.period},
-      {"definition", "|A_ij - A_ji| / max(sqrt|A_ii A_jj|, 1e-3 sqrt(M_ii M_jj))"}};
-  s["checks"]["damping_asymmetry"] = {
-      {"worst_relative", asym_b.value},
-      {"i", asym_b.i},
-      {"j", asym_b.j},
-      {"period_s", asym_b.period},
-      {"definition", "|B_ij - B_ji| / max(sqrt|B_ii B_jj|, 1e-3 omega sqrt(M_ii M_jj))"}};
-  s["long_period"] = {{"period_s", c.periods[static_cast<std::size_t>(longest)]},
-                      {"heave_rao_m_per_m", long_heave},
-                      {"heave_excitation_over_rho_g_awp", long_force}};
-  s["min_reciprocal_condition"] = {{"influence_matrix", min_rcond_fluid},
-                                   {"equation_of_motion", min_rcond_motion}};
-  s["influence_lu"] = {{"precision", c.fluid_mixed_precision_lu ? "mixed" : "double"},
-                       {"max_refinement_sweeps", max_refinement_sweeps},
-                       {"double_fallbacks", double_factorisations}};
-  s["conventions"] =
-      "modes 1..6 surge, sway, heave, roll, pitch, yaw about the origin; complex values are "
-      "phasors of exp(-i omega t) per m of wave amplitude: value(t) = Re{(re + i im) exp(-i omega "
-      "t)}; rao.csv phase_deg is the lead over the incident wave elevation at the origin: "
-      "value(t) = abs cos(omega t + phase_deg); rotations in deg/m";
-  s["timing_s"] = {{"mesh_and_lid", seconds_mesh}, {"rankine_influence", seconds_rankine},
-                   {"assembly", seconds_assembly}, {"factorisation", seconds_factorisation},
-                   {"solution", seconds_solution}, {"motions", seconds_motion},
-                   {"write", seconds_write},       {"total", total.seconds()}};
-  write_json(dir / "summary.json", s);
+// The CSV tables' record: the solved periods, the mass and restoring matrices.
+HydroTablesRecord tables_record(const CaseSpec& c, const HydroOutcome& h) {
+  HydroTablesRecord r;
+  r.headings_deg = c.headings_deg;
+  for (const HydroPeriodResult& p : h.frequencies)
+    if (p.solved)
+      r.periods.push_back(HydroPeriodRecord{p.period, p.omega, p.added_mass, p.damping,
+                                            p.excitation_pressure, p.excitation_haskind, p.motion});
+  r.mass = h.mass;
+  r.restoring = h.restoring;
+  return r;
+}
 
-  if (haskind.value > 0.01)
-    log.warning(stage, "Haskind and pressure-integrated exciting forces differ by " +
-                           fmt("%.2f", 100.0 * haskind.value) + " % (mode " +
-                           std::to_string(haskind.i) + ", T = " + fmt("%.3g", haskind.period) +
-                           " s, heading " + fmt("%.4g", haskind.heading_deg) +
-                           " deg; limit 1 %): refine the fluid mesh");
-  if (asym_a.value > 0.005 || asym_b.value > 0.005)
-    log.warning(stage, "added mass or damping asymmetric by " +
-                           fmt("%.2f", 100.0 * std::max(asym_a.value, asym_b.value)) +
-                           " % (limit 0.5 %): refine the fluid mesh");
+// The io record of a check.
+HydroCheckRecord check_record(const HydroCheck& w) {
+  return {w.value, w.i, w.j, w.period, w.heading_deg};
+}
+
+// summary.json's record from the outcome and the case.
+HydroSummaryRecord summary_record(const CaseSpec& c, const HydroOutcome& h) {
+  const HydroSummary& s = h.summary;
+  HydroSummaryRecord r;
+  r.case_name = c.name;
+  r.description = c.description;
+  r.panels = h.panels;
+  r.lid_panels = h.lid_panels;
+  r.lid = c.fluid_lid;
+  r.periods = static_cast<int>(c.periods.size());
+  r.periods_s = c.periods;
+  r.headings_deg = c.headings_deg;
+  r.modes.assign(std::begin(kModeNames), std::end(kModeNames));
+  r.water_density = c.water_density;
+  r.gravity = c.gravity;
+  r.mass = s.mass;
+  r.mass_source = s.mass_source;
+  r.centre_of_gravity = s.centre_of_gravity;
+  r.displaced_volume = s.displaced.volume;
+  r.centre_of_buoyancy = s.displaced.centre_of_buoyancy;
+  r.waterplane_area = s.displaced.waterplane_area;
+  r.mass_error = s.mass_error;
+  r.horizontal_offset = s.horizontal_offset;
+  r.equilibrium_passed = h.equilibrium_passed;
+  r.restoring_diagonal = h.restoring.diagonal();
+  r.haskind = check_record(s.haskind);
+  r.added_mass_asymmetry = check_record(s.added_mass_asymmetry);
+  r.damping_asymmetry = check_record(s.damping_asymmetry);
+  for (const HydroCheck& p : s.haskind_by_period) r.haskind_by_period.push_back(check_record(p));
+  r.long_period = s.long_period;
+  r.long_period_heave_rao = s.long_period_heave_rao;
+  r.long_period_heave_excitation = s.long_period_heave_excitation;
+  r.min_rcond_influence = s.min_rcond_influence;
+  r.min_rcond_motion = s.min_rcond_motion;
+  r.mixed_precision_lu = c.fluid_mixed_precision_lu;
+  r.max_refinement_sweeps = s.max_refinement_sweeps;
+  r.double_fallbacks = s.double_fallbacks;
+  r.timing = {s.seconds_mesh,     s.seconds_rankine, s.seconds_assembly, s.seconds_factorisation,
+              s.seconds_solution, s.seconds_motion,  s.seconds_write,    s.seconds_total};
+  for (const FrequencyFailure& f : h.failures) r.failed_periods.push_back({f.period, f.message});
+  return r;
+}
+
+// The checks' warnings: Haskind vs pressure above 1 %, asymmetry above 0.5 %.
+void log_check_warnings(const HydroSummary& s, Log& log) {
+  const HydroCheck& h = s.haskind;
+  if (h.value > 0.01)
+    log.warning(kStage, "Haskind and pressure-integrated exciting forces differ by " +
+                            fmt("%.2f", 100.0 * h.value) + " % (mode " + std::to_string(h.i) +
+                            ", T = " + fmt("%.3g", h.period) + " s, heading " +
+                            fmt("%.4g", h.heading_deg) + " deg; limit 1 %): refine the fluid mesh");
+  const double asym = std::max(s.added_mass_asymmetry.value, s.damping_asymmetry.value);
+  if (asym > 0.005)
+    log.warning(kStage, "added mass or damping asymmetric by " + fmt("%.2f", 100.0 * asym) +
+                            " % (limit 0.5 %): refine the fluid mesh");
+}
+
+// The printed summary of `flexwave hydro`.
+void print_hydro_summary(const CaseSpec& c, const HydroOutcome& h,
+                         const std::vector<std::filesystem::path>& plots,
+                         const std::filesystem::path& dir, const Log& log) {
+  const HydroSummary& s = h.summary;
+  std::printf("\n== flexwave hydro: %s\n", c.name.c_str());
+  std::printf("   %d panels, %d lid panels, %d periods, %zu headings\n", h.panels, h.lid_panels,
+              static_cast<int>(c.periods.size()), c.headings_deg.size());
+  std::printf("   mass %.6g kg, displaced mass %.6g kg: equilibrium %s\n", s.mass,
+              c.water_density * s.displaced.volume, h.equilibrium_passed ? "PASSED" : "FAILED");
+  std::printf("   C33 %.6g N/m, C44 %.6g N m, C55 %.6g N m\n", h.restoring(2, 2), h.restoring(3, 3),
+              h.restoring(4, 4));
+  std::printf("   Haskind vs pressure: worst %.3f %% (mode %d, T = %.3g s)\n",
+              100.0 * s.haskind.value, s.haskind.i, s.haskind.period);
+  std::printf("   asymmetry: added mass %.3f %%, damping %.3f %%\n",
+              100.0 * s.added_mass_asymmetry.value, 100.0 * s.damping_asymmetry.value);
+  for (std::size_t hh = 0; hh < s.long_period_heave_rao.size(); ++hh)
+    std::printf("   T = %.4g s, heading %.4g deg: heave RAO %.4f m/m, X3 / (rho g Awp) %.4f\n",
+                s.long_period, c.headings_deg[hh], s.long_period_heave_rao[hh],
+                s.long_period_heave_excitation[hh]);
+  for (const FrequencyFailure& f : h.failures)
+    std::printf("   period T = %.6g s FAILED (left out of the results): %s\n", f.period,
+                f.message.c_str());
+  for (const auto& f : plots) std::printf("   plot %s\n", f.string().c_str());
+  std::printf("   results in %s (%.1f s)\n", (dir / "hydro").string().c_str(), log.elapsed());
+}
+
+}  // namespace
+
+HydroOutcome compute_hydro(const CaseSpec& c, Log& log, const HydroStageOptions& opt) {
+  if (c.periods.empty())
+    throw InputError(c.file.string(), "the case has no wave periods",
+                     "add [waves] periods = [...] (s) or { start, stop, step }");
+  Stopwatch total;
+  HydroOutcome out;
+  FluidGeometry g = fluid_geometry(c, log, out);
+  set_equilibrium(c, g, log, out);
+
+  // Frequency-independent Rankine influence matrices.
+  Stopwatch watch;
+  const PanelSolver solver(std::move(g.mesh), panel_options(c), std::move(g.lid));
+  out.summary.seconds_rankine = watch.seconds();
+  log.info(kStage,
+           "Rankine influence matrices in " + fmt("%.2f", out.summary.seconds_rankine) + " s");
+
+  solve_periods(c, solver, opt, log, out);
+  add_solver_statistics(out);
+  add_checks(c, g, out);
+  add_long_period(c, g, out);
+  out.summary.seconds_total = total.seconds();
   return out;
+}
+
+void write_hydro_outputs(const CaseSpec& c, HydroOutcome& h, const std::filesystem::path& out_dir,
+                         Log& log) {
+  Stopwatch watch;
+  const std::filesystem::path dir = out_dir / "hydro";
+  write_hydro_tables(tables_record(c, h), dir);
+  h.summary.seconds_write = watch.seconds();
+  h.summary.seconds_total += h.summary.seconds_write;
+  write_hydro_summary(summary_record(c, h), dir / "summary.json");
+  log_check_warnings(h.summary, log);
+}
+
+HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out_dir, Log& log,
+                             const HydroStageOptions& opt) {
+  HydroOutcome h = compute_hydro(c, log, opt);
+  if (opt.write_tables) write_hydro_outputs(c, h, out_dir, log);
+  return h;
 }
 
 int run_hydro(const CaseSpec& c, const RunOptions& opt) {
   Log log(opt.quiet);
   const std::filesystem::path dir = output_directory(c, opt);
-  log.info("hydro", "case '" + c.name + "' from " + c.file.string() + " -> " + dir.string());
+  log.info(kStage, "case '" + c.name + "' from " + c.file.string() + " -> " + dir.string());
   write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << c.effective_settings; });
+  const HydroOutcome h = run_hydro_stage(c, dir, log);
+  write_hydro_exports(database_of_hydro(c, h), dir / "hydro" / "wamit",
+                      dir / "hydro" / (c.name + ".nc"), {}, log, kStage);
   std::vector<double> periods;
   std::vector<Eigen::MatrixXcd> motions;
-  HydroDatabase db;  // the WAMIT and NetCDF files (pipeline/HydroExport.hpp)
-  HydroStageOptions ho;
-  ho.on_frequency = [&](const HydroFrequency& f) {
-    periods.push_back(f.period);
-    motions.push_back(*f.motion);
-    db.added_mass.push_back(f.fluid->added_mass);
-    db.damping.push_back(f.fluid->damping);
-    db.excitation_pressure.push_back(f.fluid->excitation_pressure);
-    db.excitation_haskind.push_back(f.fluid->excitation_haskind);
-    db.excitation_froude_krylov.push_back(f.fluid->excitation_froude_krylov);
-    db.motion.push_back(*f.motion);
-  };
-  const HydroOutcome h = run_hydro_stage(c, dir, log, ho);
-  {
-    const nlohmann::json& js = h.summary;
-    DisplacedVolume dv;
-    dv.volume = js["displaced_volume_m3"].get<double>();
-    dv.waterplane_area = js["waterplane_area_m2"].get<double>();
-    for (int i = 0; i < 3; ++i)
-      dv.centre_of_buoyancy(i) = js["centre_of_buoyancy_m"][static_cast<std::size_t>(i)];
-    Eigen::Vector3d cg;
-    for (int i = 0; i < 3; ++i) cg(i) = js["cg_m"][static_cast<std::size_t>(i)];
-    HydroDatabase full = database_of_case(c, dv, cg, 0);
-    full.added_mass = std::move(db.added_mass);
-    full.damping = std::move(db.damping);
-    full.excitation_pressure = std::move(db.excitation_pressure);
-    full.excitation_haskind = std::move(db.excitation_haskind);
-    full.excitation_froude_krylov = std::move(db.excitation_froude_krylov);
-    if (!c.headings_deg.empty()) full.motion = std::move(db.motion);
-    full.mass = h.mass;
-    full.restoring = h.restoring;
-    write_hydro_exports(std::move(full), dir / "hydro" / "wamit", dir / "hydro" / (c.name + ".nc"),
-                        {}, log, "hydro");
-  }
+  for (const HydroPeriodResult& p : h.frequencies)
+    if (p.solved) {
+      periods.push_back(p.period);
+      motions.push_back(p.motion);
+    }
   const std::vector<std::filesystem::path> plots = write_rao_plots(c, periods, motions, dir, log);
-  const nlohmann::json& s = h.summary;
-
-  std::printf("\n== flexwave hydro: %s\n", c.name.c_str());
-  std::printf("   %d panels, %d lid panels, %d periods, %zu headings\n", h.panels, h.lid_panels,
-              s["periods"].get<int>(), c.headings_deg.size());
-  std::printf("   mass %.6g kg, displaced mass %.6g kg: equilibrium %s\n",
-              s["mass_kg"].get<double>(), c.water_density * s["displaced_volume_m3"].get<double>(),
-              h.equilibrium_passed ? "PASSED" : "FAILED");
-  std::printf("   C33 %.6g N/m, C44 %.6g N m, C55 %.6g N m\n", h.restoring(2, 2), h.restoring(3, 3),
-              h.restoring(4, 4));
-  const auto& chk = s["checks"];
-  std::printf("   Haskind vs pressure: worst %.3f %% (mode %d, T = %.3g s)\n",
-              100.0 * chk["haskind_vs_pressure"]["worst_relative"].get<double>(),
-              chk["haskind_vs_pressure"]["mode"].get<int>(),
-              chk["haskind_vs_pressure"]["period_s"].get<double>());
-  std::printf("   asymmetry: added mass %.3f %%, damping %.3f %%\n",
-              100.0 * chk["added_mass_asymmetry"]["worst_relative"].get<double>(),
-              100.0 * chk["damping_asymmetry"]["worst_relative"].get<double>());
-  const auto& lp = s["long_period"];
-  for (std::size_t hh = 0; hh < lp["heave_rao_m_per_m"].size(); ++hh)
-    std::printf("   T = %.4g s, heading %.4g deg: heave RAO %.4f m/m, X3 / (rho g Awp) %.4f\n",
-                lp["period_s"].get<double>(), c.headings_deg[hh],
-                lp["heave_rao_m_per_m"][hh].get<double>(),
-                lp["heave_excitation_over_rho_g_awp"][hh].get<double>());
-  for (const auto& f : plots) std::printf("   plot %s\n", f.string().c_str());
-  std::printf("   results in %s (%.1f s)\n", (dir / "hydro").string().c_str(), log.elapsed());
-  return h.equilibrium_passed ? 0 : 1;
+  print_hydro_summary(c, h, plots, dir, log);
+  return h.equilibrium_passed && h.failures.empty() ? 0 : 1;
 }
 
 }  // namespace flexwave
