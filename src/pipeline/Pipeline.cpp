@@ -81,6 +81,25 @@ ResponseStageOptions response_options_for_images(const CaseSpec& c) {
 
 namespace {
 
+// The response's lines of the printed summary: the path differences and the wet frequencies.
+void print_response_summary(const ResponseSummary& s) {
+  const ResponsePathDifferences& d = s.path_difference;
+  std::printf(
+      "   fluid vs structural path (worst above 5 %% of the peak): normal coordinates "
+      "%.2f %%, displacements %.2f %%, stresses %.2f %%\n",
+      100 * d.normal_coordinates.worst_relative, 100 * d.displacements.worst_relative,
+      100 * d.stresses.worst_relative);
+  const UnitDisplacementDifference& u = d.at_unit_displacement;
+  std::printf(
+      "   fluid vs structural path at unit displacement (rotations at %.4g m): A %.3f %%, B "
+      "%.3f %%, exciting forces %.3f %%\n",
+      u.rotation_arm_m, 100 * u.added_mass, 100 * u.damping, 100 * u.excitation);
+  for (const WetFrequencyRecord& w : s.wet_frequencies)
+    if (w.dry_hz > 0)
+      std::printf("   mode %2d wet %.4f Hz (dry %.4f Hz) %s\n", w.mode, w.wet_hz, w.dry_hz,
+                  w.type.c_str());
+}
+
 int modes_and_summary(const CaseSpec& c, const RunOptions& opt,
                       const char* command) {
   Log log(opt.quiet);
@@ -89,16 +108,14 @@ int modes_and_summary(const CaseSpec& c, const RunOptions& opt,
   write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << c.effective_settings; });
   ModesOutcome m = run_modes_stage(c, dir, log);
   const bool run = std::string(command) == "run";
-  nlohmann::json hydrostatics, response;
+  nlohmann::json hydrostatics;
   std::vector<std::filesystem::path> plots;
   std::vector<std::filesystem::path> field_files;
   std::optional<ResponseOutcome> r;
   if (run && !c.periods.empty()) {
     r = solve_response(c, m, dir, log, response_options_for_images(c), &hydrostatics, true);
-    response = r->summary;
     field_files = r->field_files;
-    plots =
-        write_response_plots(c, *r, r->summary["modes"].get<std::vector<std::string>>(), dir, log);
+    plots = write_response_plots(c, *r, r->summary.modes, dir, log);
   }
   // `run` also draws the default images: the case's [render] set, else the dry mode shapes.
   std::vector<std::filesystem::path> images;
@@ -116,9 +133,9 @@ int modes_and_summary(const CaseSpec& c, const RunOptions& opt,
     summary["hydrostatics"] = hydrostatics;
     summary["timing_s"]["hydrostatics"] = hydrostatics["timing_s"]["total"];
   }
-  if (!response.is_null()) {
-    summary["response"] = response;
-    summary["timing_s"]["response"] = response["timing_s"]["total"];
+  if (r) {
+    summary["response"] = response_summary_json(r->summary);
+    summary["timing_s"]["response"] = r->summary.timing_s.total;
   }
   summary["timing_s"]["total"] = log.elapsed();
   write_json(dir / "summary.json", summary);
@@ -139,26 +156,7 @@ int modes_and_summary(const CaseSpec& c, const RunOptions& opt,
   for (const auto& f : plots)
     if (f.extension() == ".png") std::printf("   plot  %s (and .svg)\n", f.string().c_str());
   for (const auto& f : field_files) std::printf("   field %s\n", f.string().c_str());
-  if (!response.is_null()) {
-    const auto& d = response["path_difference"];
-    std::printf(
-        "   fluid vs structural path (worst above 5 %% of the peak): normal coordinates "
-        "%.2f %%, displacements %.2f %%, stresses %.2f %%\n",
-        100 * d["normal_coordinates"]["worst_relative"].get<double>(),
-        100 * d["displacements"]["worst_relative"].get<double>(),
-        100 * d["stresses"]["worst_relative"].get<double>());
-    const auto& u = d["at_unit_displacement"];
-    std::printf(
-        "   fluid vs structural path at unit displacement (rotations at %.4g m): A %.3f %%, B "
-        "%.3f %%, exciting forces %.3f %%\n",
-        u["rotation_arm_m"].get<double>(), 100 * u["added_mass"].get<double>(),
-        100 * u["damping"].get<double>(), 100 * u["excitation"].get<double>());
-    for (const auto& w : response["wet_frequencies"])
-      if (w["dry_hz"].get<double>() > 0)
-        std::printf("   mode %2d wet %.4f Hz (dry %.4f Hz) %s\n", w["mode"].get<int>(),
-                    w["wet_hz"].get<double>(), w["dry_hz"].get<double>(),
-                    w["type"].get<std::string>().c_str());
-  }
+  if (r) print_response_summary(r->summary);
   std::printf("   results in %s (%.1f s)\n", dir.string().c_str(), log.elapsed());
   return (m.equilibrium.available && !m.equilibrium.passed) ? 1 : 0;
 }

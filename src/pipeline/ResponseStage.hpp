@@ -18,24 +18,25 @@
 // s11 along the projection of global x). Wet natural frequencies from the fluid path's A(omega)
 // (WetFrequencies.hpp), with C and, when given, with C's pressure part alone.
 //
-// Writes out_dir/response/: normal_coordinates.csv, displacements.csv, stresses.csv,
-// coefficients.csv, excitation.csv, wet_frequencies.csv and summary.json (dry and wet
-// frequencies, the peaks, the path differences, the transfer checks, timings), and the total
+// Computes all of that first (ResponseOutcome, its summary a ResponseSummary), then writes
+// out_dir/response/ through io/ResponseTablesWriter: normal_coordinates.csv, displacements.csv,
+// stresses.csv, coefficients.csv, excitation.csv, wet_frequencies.csv and summary.json (dry and
+// wet frequencies, the peaks, the path differences, the transfer checks, timings), and the total
 // pressure on both meshes for ParaView: pressure_fluid_h<heading>.pvd (cell data p_re, p_im,
 // p_abs on the fluid panels, Pa per m) and pressure_structure_h<heading>.pvd (the same as point
-// data at the structural nodes), one .vtu per period, for the periods and headings of
-// ResponseStageOptions.
+// data at the structural nodes), one .vtu per period (written as the period is solved), for the
+// periods and headings of ResponseStageOptions.
 #pragma once
 
 #include <Eigen/Core>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
 
 #include "core/CaseSpec.hpp"
 #include "core/Log.hpp"
 #include "core/SurfaceMesh.hpp"
+#include "io/ResponseTablesWriter.hpp"
 #include "pipeline/ModesStage.hpp"
 
 namespace flexwave {
@@ -99,7 +100,7 @@ struct PressureSnapshot {
 struct ResponseOutcome {
   std::vector<ResponseFrequency> frequencies;  // one per period of the case, in its order
   int failed = 0;
-  nlohmann::json summary;
+  ResponseSummary summary;  // the response part of summary.json
   // For the images: the wetted fluid mesh (the panels of the snapshots' fluid rows), the modes at
   // its nodes ((3 n_nodes) x n_modes, row 3 i + k), the wetted structural elements.
   SurfaceMesh fluid_mesh;

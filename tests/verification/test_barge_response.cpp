@@ -55,38 +55,38 @@ const BargeRun& barge_run() {
 TEST(BargeResponse, EveryPeriodSolvedAndThePathsAgree) {
   const BargeRun& r = barge_run();
   EXPECT_EQ(r.response.failed, 0);
-  const auto& d = r.response.summary["path_difference"];
+  const flexwave::ResponsePathDifferences& d = r.response.summary.path_difference;
   std::printf(
       "fluid vs structural path: normal coordinates %.3f %%, excitation %.3f %%, A %.3f %%\n",
-      100 * d["normal_coordinates"]["worst_relative"].get<double>(),
-      100 * d["excitation"]["worst_relative"].get<double>(),
-      100 * d["added_mass_over_diagonal"].get<double>());
+      100 * d.normal_coordinates.worst_relative, 100 * d.excitation.worst_relative,
+      100 * d.added_mass_over_diagonal);
   // Issue 6: within 3 % wherever the response is above 5 % of its peak.
-  EXPECT_LT(d["normal_coordinates"]["worst_relative"].get<double>(), 0.03);
-  EXPECT_LT(d["added_mass_over_diagonal"].get<double>(), 0.01);
+  EXPECT_LT(d.normal_coordinates.worst_relative, 0.03);
+  EXPECT_LT(d.added_mass_over_diagonal, 0.01);
   // The mode transfer carries the rigid modes exactly (linear fields on plane patches); the
   // pipeline then uses their exact values.
-  for (const auto& e : r.response.summary["transfer"]["rigid_mode_normal_error_of_the_transfer"])
-    EXPECT_LT(e.get<double>(), 1e-6);
+  for (double e : r.response.summary.transfer.rigid_mode_normal_error_of_the_transfer)
+    EXPECT_LT(e, 1e-6);
 }
 
 // Recovery at the seed's output points and the wet natural frequencies (fluid-path A(omega)).
 TEST(BargeResponse, OutputPointsAndWetFrequencies) {
   const BargeRun& r = barge_run();
-  const auto& d = r.response.summary["path_difference"];
-  EXPECT_LT(d["displacements"]["worst_relative"].get<double>(), 0.03);
-  EXPECT_LT(d["stresses"]["worst_relative"].get<double>(), 0.03);
-  ASSERT_EQ(r.response.summary["output_points"].size(), 3u);
-  for (const auto& p : r.response.summary["output_points"]) {
-    EXPECT_DOUBLE_EQ(p["distance_m"].get<double>(), 0.0);  // the points are mesh nodes
+  const flexwave::ResponsePathDifferences& d = r.response.summary.path_difference;
+  EXPECT_LT(d.displacements.worst_relative, 0.03);
+  EXPECT_LT(d.stresses.worst_relative, 0.03);
+  ASSERT_EQ(r.response.summary.output_points.size(), 3u);
+  for (const flexwave::OutputPointRecord& p : r.response.summary.output_points) {
+    EXPECT_DOUBLE_EQ(p.distance_m, 0.0);  // the points are mesh nodes
   }
   // Long head waves: the bottom at midship follows the wave (uz -> 1 m/m).
   const auto& f = r.response.frequencies.back();
   EXPECT_NEAR(std::abs(f.fluid.displacement(3 * 1 + 2, 0)), 1.0, 0.02);
   int flexible = 0;
-  for (const auto& w : r.response.summary["wet_frequencies"]) {
-    EXPECT_TRUE(w["converged"].get<bool>()) << w.dump();
-    if (w["dry_hz"].get<double>() > 0) ++flexible;
+  for (const flexwave::WetFrequencyRecord& w : r.response.summary.wet_frequencies) {
+    EXPECT_TRUE(w.converged) << "mode " << w.mode << " (" << w.type << "), wet " << w.wet_hz
+                             << " Hz";
+    if (w.dry_hz > 0) ++flexible;
   }
   EXPECT_EQ(flexible, 4);
 }

@@ -51,7 +51,9 @@ flexwave::ResponseOutcome rigid_outcome(const std::string& name, bool transfer_r
 }
 
 // Returns the response summary.
-nlohmann::json rigid_response(const std::string& name) { return rigid_outcome(name).summary; }
+flexwave::ResponseSummary rigid_response(const std::string& name) {
+  return rigid_outcome(name).summary;
+}
 
 // The seed's comparison of the coefficients (its table of chapter 4: LF-S within 2.1 %, 2.1 %
 // and 3.3 % of the fluid mesh): structural against fluid path, every entry of A and B and every
@@ -93,15 +95,15 @@ CoefficientDifference coefficient_difference(const flexwave::ResponseOutcome& r,
 // 45 m on all three bodies) must be this computation's, done here again independently.
 void expect_coefficients_within_two_percent(const std::string& name) {
   const flexwave::ResponseOutcome r = rigid_outcome(name);
-  const auto& u = r.summary["path_difference"]["at_unit_displacement"];
-  const double arm = u["rotation_arm_m"].get<double>();
+  const flexwave::UnitDisplacementDifference& u = r.summary.path_difference.at_unit_displacement;
+  const double arm = u.rotation_arm_m;
   EXPECT_NEAR(arm, 45.0, 0.5);
   const CoefficientDifference d = coefficient_difference(r, arm);
   std::printf("%s: structural vs fluid path, A %.3f %%, B %.3f %%, F %.3f %% (rotations at %g m)\n",
               name.c_str(), 100 * d.added_mass, 100 * d.damping, 100 * d.excitation, arm);
-  EXPECT_NEAR(u["added_mass"].get<double>(), d.added_mass, 1e-12);
-  EXPECT_NEAR(u["damping"].get<double>(), d.damping, 1e-12);
-  EXPECT_NEAR(u["excitation"].get<double>(), d.excitation, 1e-12);
+  EXPECT_NEAR(u.added_mass, d.added_mass, 1e-12);
+  EXPECT_NEAR(u.damping, d.damping, 1e-12);
+  EXPECT_NEAR(u.excitation, d.excitation, 1e-12);
   EXPECT_LT(d.added_mass, 0.02);
   EXPECT_LT(d.damping, 0.02);
   EXPECT_LT(d.excitation, 0.02);
@@ -116,13 +118,13 @@ void expect_coefficients_within_two_percent(const std::string& name) {
 double transferred_mode_difference(const std::string& name, bool mixed_precision_lu = true) {
   const flexwave::ResponseOutcome e = rigid_outcome(name, false, mixed_precision_lu);
   const flexwave::ResponseOutcome t = rigid_outcome(name, true, mixed_precision_lu);
-  EXPECT_EQ(t.summary["transfer"]["rigid_modes_on_the_panels"], "transferred");
+  EXPECT_EQ(t.summary.transfer.rigid_modes_on_the_panels, "transferred");
   // psi . n of the transferred modes on the panels: the translations (constants) reproduced to
   // round-off, the rotations within 1 % (per unit displacement at the half-extent).
-  const auto& err = t.summary["transfer"]["rigid_mode_normal_error_of_the_transfer"];
+  const std::vector<double>& err = t.summary.transfer.rigid_mode_normal_error_of_the_transfer;
   EXPECT_EQ(err.size(), 6u);
   for (std::size_t j = 0; j < err.size(); ++j)
-    EXPECT_LT(err[j].get<double>(), j < 3 ? 1e-6 : 1e-2) << name << " mode " << j + 1;
+    EXPECT_LT(err[j], j < 3 ? 1e-6 : 1e-2) << name << " mode " << j + 1;
   EXPECT_EQ(e.frequencies.size(), t.frequencies.size());
   const auto& f0 = e.frequencies.front().fluid.response;
   const int nm = static_cast<int>(f0.rows()), nh = static_cast<int>(f0.cols());
@@ -157,10 +159,10 @@ double transferred_mode_difference(const std::string& name, bool mixed_precision
 }  // namespace
 
 TEST(RigidResponse, BoxStructuralPathWithinTwoPercentOfTheFluidPath) {
-  const nlohmann::json summary = rigid_response("box");
-  const auto& d = summary["path_difference"];
-  const double q = d["normal_coordinates"]["worst_relative"].get<double>();
-  const double a = d["added_mass_over_diagonal"].get<double>();
+  const flexwave::ResponseSummary summary = rigid_response("box");
+  const flexwave::ResponsePathDifferences& d = summary.path_difference;
+  const double q = d.normal_coordinates.worst_relative;
+  const double a = d.added_mass_over_diagonal;
   std::printf("box: fluid vs structural path, RAOs %.3f %%, A %.3f %%\n", 100 * q, 100 * a);
   EXPECT_LT(q, 0.02);
   EXPECT_LT(a, 0.02);
@@ -171,17 +173,13 @@ TEST(RigidResponse, BoxStructuralPathWithinTwoPercentOfTheFluidPath) {
 // (roll and pitch about the sphere's centre, the half-cylinder's roll about its axis), whose
 // fluid-mesh values are discretisation residues (docs/VERIFICATION.md, "LF-S on curved bodies").
 TEST(RigidResponse, HemisphereStructuralPathRaosWithinTwoPercent) {
-  const double q =
-      rigid_response("hemisphere")["path_difference"]["normal_coordinates"]["worst_relative"]
-          .get<double>();
+  const double q = rigid_response("hemisphere").path_difference.normal_coordinates.worst_relative;
   std::printf("hemisphere: fluid vs structural path, RAOs %.3f %%\n", 100 * q);
   EXPECT_LT(q, 0.02);
 }
 
 TEST(RigidResponse, HalfCylinderStructuralPathRaosWithinTwoPercent) {
-  const double q =
-      rigid_response("halfcylinder")["path_difference"]["normal_coordinates"]["worst_relative"]
-          .get<double>();
+  const double q = rigid_response("halfcylinder").path_difference.normal_coordinates.worst_relative;
   std::printf("half-cylinder: fluid vs structural path, RAOs %.3f %%\n", 100 * q);
   EXPECT_LT(q, 0.02);
 }
