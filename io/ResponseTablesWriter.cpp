@@ -85,6 +85,7 @@ CsvTable wet_frequency_table(const std::vector<WetFrequencyRecord>& wet) {
   return table;
 }
 
+// One path difference; its quantity's index keyed by `what` ("mode" or "row").
 nlohmann::json path_difference_json(const PathDifferenceRecord& d, const char* what) {
   return {{"worst_relative", d.worst_relative},
           {what, d.index},
@@ -94,6 +95,7 @@ nlohmann::json path_difference_json(const PathDifferenceRecord& d, const char* w
           {"series_below_floor", d.series_below_floor}};
 }
 
+// summary.json "path_difference".
 nlohmann::json path_differences_json(const ResponsePathDifferences& d) {
   const UnitDisplacementDifference& u = d.at_unit_displacement;
   return {
@@ -120,10 +122,12 @@ nlohmann::json path_differences_json(const ResponsePathDifferences& d) {
        "path"}};
 }
 
+// The transfer's set-up times, s.
 nlohmann::json transfer_seconds_json(const ResponseTransferRecord& t) {
   return {{"modes", t.seconds_modes}, {"pressure_setup", t.seconds_pressure_setup}};
 }
 
+// summary.json "transfer".
 nlohmann::json transfer_json(const ResponseTransferRecord& t) {
   return {{"structural_source_nodes", t.structural_source_nodes},
           {"wetted_structural_elements", t.wetted_structural_elements},
@@ -138,6 +142,7 @@ nlohmann::json transfer_json(const ResponseTransferRecord& t) {
           {"seconds", transfer_seconds_json(t)}};
 }
 
+// One entry of summary.json "wet_frequencies" (null: no frequency without C's geometric part).
 nlohmann::json wet_frequency_json(const WetFrequencyRecord& w) {
   return {{"mode", w.mode},
           {"type", w.type},
@@ -151,6 +156,7 @@ nlohmann::json wet_frequency_json(const WetFrequencyRecord& w) {
           {"mac", w.mac}};
 }
 
+// summary.json "timing_s".
 nlohmann::json timings_json(const ResponseSummary& s) {
   const ResponseTimings& t = s.timing_s;
   return {{"transfer_setup", transfer_seconds_json(s.transfer)},
@@ -189,6 +195,7 @@ void add_lists(const ResponseSummary& s, nlohmann::json& j) {
 
 }  // namespace
 
+// Every period, fluid path first, then structural path (the tables' row order).
 void write_response_tables(const std::filesystem::path& dir, const ResponseTablesRecord& t) {
   PeriodTables tables;
   for (const ResponsePeriodTables& p : t.periods)

@@ -152,6 +152,9 @@ struct ResponseContext {
   Eigen::MatrixX3d lump_a;        // lumping_areas of the wetted structural elements
 };
 
+// Builds the transfers and the panel solver (timing the Rankine influence matrices), the
+// output points' recovery and the nodal areas; throws NumericalError when the solver's mesh is not
+// the transfer's.
 ResponseContext::ResponseContext(const CaseSpec& case_spec, const ModesOutcome& modes,
                                  const ResponseInput& input, Log& log)
     : c(case_spec),
@@ -186,6 +189,7 @@ struct FieldPlan {
   std::filesystem::path dir;                             // out_dir/response/fields
 };
 
+// The plan of the options: the kept (period, heading) pairs and the VTU files to write.
 FieldPlan plan_fields(const CaseSpec& c, const ResponseStageOptions& opt,
                       const std::filesystem::path& out_dir) {
   const std::size_t n_periods = c.periods.size(), nh = c.headings_deg.size();
