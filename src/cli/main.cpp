@@ -23,6 +23,7 @@
 #include "pipeline/HydroStage.hpp"
 #include "pipeline/HydrostaticsStage.hpp"
 #include "pipeline/Pipeline.hpp"
+#include "pipeline/SizeEstimate.hpp"
 #include "pipeline/TransferStage.hpp"
 
 namespace {
@@ -35,6 +36,7 @@ struct CaseCommand {
   CLI::App* app = nullptr;
   std::string case_path, out_dir;
   bool quiet = false;
+  bool solves = false;  // checks the case's size against the machine before it runs
   std::function<int(const CaseSpec&, const RunOptions&)> run;
 };
 using CaseCommands = std::vector<std::unique_ptr<CaseCommand>>;
@@ -72,6 +74,7 @@ void add_render_options(CLI::App* render, flexwave::RenderRequest& rr) {
 
 // The commands that solve: run, modes, hydro, hydrostatics, transfer.
 void add_solve_commands(CLI::App& app, CaseCommands& all) {
+  const std::size_t first = all.size();
   add_case_command(app, all, "run",
                    "run the whole pipeline on a case (no CASE: the embedded barge): dry modes, "
                    "hydrostatic stiffness, transfer, fluid solution, response on the fluid and "
@@ -96,6 +99,7 @@ void add_solve_commands(CLI::App& app, CaseCommands& all) {
                    "back to the structure by pure smoothing, GF-S, GF-F and LF-S, with the "
                    "generalized forces on both meshes, into out/<case>/transfer/",
                    flexwave::run_transfer);
+  for (std::size_t i = first; i < all.size(); ++i) all[i]->solves = true;
 }
 
 // The commands that look at a case or its results: render, compare, check.
@@ -107,6 +111,7 @@ void add_inspect_commands(CLI::App& app, CaseCommands& all, flexwave::RenderRequ
       "or both side by side, into out/<case>/images/",
       [&rr](const CaseSpec& c, const RunOptions& o) { return flexwave::run_render(c, rr, o); });
   add_render_options(render.app, rr);
+  render.solves = true;
   CaseCommand& compare = add_case_command(
       app, all, "compare",
       "our results (out/<case>/response or hydro) against a reference (CSV of "
@@ -157,6 +162,9 @@ int run_case_command(const CaseCommands& all) {
   for (const auto& cmd : all) {
     if (!cmd->app->parsed()) continue;
     const CaseSpec c = flexwave::load_case(cmd->case_path);
+    if (cmd->solves)
+      for (const std::string& w : flexwave::require_case_fits(c))
+        std::fprintf(stderr, "flexwave: warning: %s\n", w.c_str());
     RunOptions opt;
     opt.out_dir = cmd->out_dir;
     opt.quiet = cmd->quiet;
@@ -183,7 +191,8 @@ std::string unknown_argument_hint(const CLI::App& app, int argc, char** argv) {
     std::string all;
     for (const auto& c : commands) all += (all.empty() ? "" : ", ") + c;
     return "unknown command '" + given + "'" +
-           (meant.empty() ? "" : "; did you mean '" + meant + "'?") + " (the commands: " + all + ")";
+           (meant.empty() ? "" : "; did you mean '" + meant + "'?") + " (the commands: " + all +
+           ")";
   }
   std::vector<std::string> options;
   for (const CLI::Option* o : app.get_subcommand(given)->get_options())

@@ -16,6 +16,7 @@
 #include "pipeline/CaseModels.hpp"
 #include "pipeline/Format.hpp"
 #include "pipeline/ModesStage.hpp"
+#include "pipeline/SizeEstimate.hpp"
 #include "transfer/SmoothingTransfer.hpp"
 
 namespace flexwave {
@@ -437,6 +438,18 @@ void check_sets(const CaseSpec& c, const SurfaceMesh& s, CheckReport& r) {
 
 }  // namespace
 
+// The counts and the memory against this machine, and the meshes' extents (pipeline/SizeEstimate).
+void check_size(const CaseSpec& c, CheckReport& r) {
+  guarded(r, "size", [&] {
+    for (const SizeFinding& f : size_findings(estimate_case_size(c), machine_memory())) {
+      const CheckLevel level = f.level == SizeLevel::error     ? CheckLevel::error
+                               : f.level == SizeLevel::warning ? CheckLevel::warning
+                                                               : CheckLevel::info;
+      r.add(level, "size", f.fix.empty() ? f.text : f.text + ": " + f.fix);
+    }
+  });
+}
+
 CheckReport check_case(const CaseSpec& c) {
   CheckReport r;
   r.add(CheckLevel::info, "case",
@@ -446,6 +459,7 @@ CheckReport check_case(const CaseSpec& c) {
             std::to_string(c.headings_deg.size()) + " headings");
   if (c.periods.empty())
     r.add(CheckLevel::warning, "case", "no [waves] periods: only `flexwave modes` can run");
+  check_size(c, r);
   SurfaceMesh fluid, structure;
   const bool has_fluid = !c.fluid.generator.empty() || !c.fluid.file.empty();
   bool fluid_ok = false;

@@ -80,6 +80,12 @@ void MeshBuilder::add_element(const std::array<int, 4>& nodes, int group) {
     scale = std::max(scale, (q - p).squaredNorm());
   }
   FLEXWAVE_CHECK(n.norm() > 1e-12 * scale, "mesh generator: zero-area element");
+  if (mesh_.element_count() >= kMaxGeneratedElements)
+    throw InputError("mesh generator",
+                     "the mesh has more than " + std::to_string(kMaxGeneratedElements) +
+                         " elements, beyond what the solvers can take",
+                     "check the units: lengths are in metres (a length given in millimetres is "
+                     "1000 times too large); or give a larger element size");
   MeshElement e;
   e.nodes = nodes;
   e.group = group;
@@ -150,9 +156,25 @@ std::vector<double> linspace(double a, double b, int n) {
   return v;
 }
 
+namespace {
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
 int cells_for(double length, double size) {
   // A bay that is a whole number of sizes (to round-off) is not given an extra sliver cell.
   const double r = length / size;
+  if (!(r <= kMaxCellsPerSide))
+    throw InputError("mesh generator",
+                     "a side of " + number(length) + " m at an element size of " + number(size) +
+                         " m needs " + number(std::ceil(r)) + " cells, more than " +
+                         number(kMaxCellsPerSide),
+                     "check the units: lengths are in metres (a length given in millimetres is "
+                     "1000 times too large); or give a larger element size");
   const double rounded = std::round(r);
   if (rounded >= 1.0 && std::abs(r - rounded) <= 1e-9 * r) return static_cast<int>(rounded);
   return std::max(1, static_cast<int>(std::ceil(r)));
@@ -170,15 +192,6 @@ Axis subdivided_axis(const std::vector<double>& breaks, double size) {
   }
   return axis;
 }
-
-namespace {
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-}  // namespace
 
 void require_positive(const std::string& where, const std::string& name, double value) {
   if (!(value > 0.0) || !std::isfinite(value))

@@ -18,6 +18,12 @@ namespace flexwave::detail {
 // Accumulates nodes and elements. add_node() returns the index of an existing node within
 // merge_tolerance (metres) of p, or appends p; so patches that are meshed separately share the
 // nodes of their common edges as long as both compute those nodes from the same formula.
+// Limits of a generated mesh, far beyond what the solvers take (a dense fluid matrix of 1e5
+// panels is 160 GB; 2e6 shell elements are 7e6 dofs), so that a length in the wrong unit ends in
+// an input error before the memory runs out rather than in an overflow.
+inline constexpr int kMaxGeneratedElements = 2'000'000;
+inline constexpr double kMaxCellsPerSide = 100'000;
+
 class MeshBuilder {
  public:
   explicit MeshBuilder(double merge_tolerance);
@@ -27,7 +33,8 @@ class MeshBuilder {
   int add_group(std::string_view name);
   // Adds the quadrilateral a-b-c-d (counter-clockwise about its normal). Repeated consecutive
   // nodes are removed: three distinct nodes give a triangle, fewer give nothing (a fully collapsed
-  // cell of a degenerate patch). Throws InternalError (FLEXWAVE_CHECK) on a twisted or zero-area element (a bug).
+  // cell of a degenerate patch). Throws InternalError (FLEXWAVE_CHECK) on a twisted or zero-area
+  // element (a bug), InputError beyond kMaxGeneratedElements elements.
   void add_quad(int a, int b, int c, int d, int group);
 
   SurfaceMesh finish() &&;
