@@ -37,21 +37,18 @@ Eigen::VectorXd frequencies_hz(const Eigen::MatrixXd& m, const Eigen::MatrixXd& 
   return f;
 }
 
-}  // namespace
-
-HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome& m,
-                                           const std::filesystem::path& out_dir, Log& log) {
-  const std::string stage = "hydrostatics";
+// Throws InputError for a rigid case (the command and the stage need a shell model).
+void require_shell_model(const CaseSpec& c) {
   if (c.rigid)
     throw InputError(c.file.string(),
                      "flexwave hydrostatics needs a shell model ([structure] rigid = true here)",
                      "the classical restoring matrix of a rigid case is in `flexwave hydro` "
                      "(hydro/restoring.csv)");
-  Stopwatch total;
-  HydrostaticsOutcome out;
-  const HydrostaticsSpec& hs = c.hydrostatics;
-  const ShellModel& model = m.model;
+}
 
+// K^p's options from [hydrostatics]: the water, the wetted sets, the formulation.
+PressureStiffnessOptions pressure_options(const CaseSpec& c) {
+  const HydrostaticsSpec& hs = c.hydrostatics;
   PressureStiffnessOptions po;
   po.water_density = c.water_density;
   po.gravity = c.gravity;
@@ -61,91 +58,132 @@ HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome
                    : (hs.formulation == "newman" || hs.formulation == "riggs")
                        ? PressureFormulation::newman
                        : PressureFormulation::complete;
-  const WettedSurface wetted = wetted_surface(model, po);
-  const DisplacedVolume dv = displaced_volume(wetted.mesh);
-  std::string sets;
-  for (const auto& s : po.wetted_sets) sets += (sets.empty() ? "" : ", ") + s;
-  log.info(stage, "wetted surface (sets " + (sets.empty() ? std::string("all") : sets) +
-                      "): " + std::to_string(wetted.triangles.size()) + " triangles, " +
-                      fmt("%.6g", wetted.area) + " m^2, displaced volume " +
-                      fmt("%.6g", dv.volume) + " m^3");
+  return po;
+}
 
-  // Weight against buoyancy.
-  const double mass = m.mass.mass, displaced_mass = c.water_density * dv.volume;
+// The wetted surface's part of the summary, and its log line.
+void describe_wetted_surface(const CaseSpec& c, const PressureStiffnessOptions& po,
+                             const WettedSurface& wetted, const DisplacedVolume& dv,
+                             HydrostaticsSummaryRecord& s, Log& log) {
+  std::string sets;
+  for (const auto& name : po.wetted_sets) sets += (sets.empty() ? "" : ", ") + name;
+  log.info("hydrostatics", "wetted surface (sets " + (sets.empty() ? std::string("all") : sets) +
+                               "): " + std::to_string(wetted.triangles.size()) + " triangles, " +
+                               fmt("%.6g", wetted.area) + " m^2, displaced volume " +
+                               fmt("%.6g", dv.volume) + " m^3");
+  s.case_name = c.name;
+  s.formulation = c.hydrostatics.formulation;
+  s.wetted_sets = po.wetted_sets;
+  s.face_offset = po.face_offset;
+  s.wetted_triangles = static_cast<long long>(wetted.triangles.size());
+  s.wetted_area = wetted.area;
+  s.displaced_volume = dv.volume;
+  s.centre_of_buoyancy = dv.centre_of_buoyancy;
+  s.waterplane_area = dv.waterplane_area;
+}
+
+// Weight against buoyancy: throws InputError beyond 0.1 % unless [hydrostatics] accept_imbalance.
+void check_weight_balance(const CaseSpec& c, double mass, const DisplacedVolume& dv,
+                          HydrostaticsOutcome& out, Log& log) {
+  const double displaced_mass = c.water_density * dv.volume;
   out.mass_error = (mass - displaced_mass) / displaced_mass;
   const bool balanced = std::abs(out.mass_error) <= 1e-3;
-  {
-    std::ostringstream s;
-    s.precision(8);
-    s << "weight m g = " << mass * c.gravity << " N (mass " << mass
-      << " kg) and buoyancy rho g V = " << displaced_mass * c.gravity << " N (V = " << dv.volume
-      << " m^3) differ by " << fmt("%+.4f", 100.0 * out.mass_error) << " %";
-    if (!balanced && !hs.accept_imbalance)
-      throw InputError(c.file.string(),
-                       s.str() +
-                           " (limit 0.1 %): the structure does not float "
-                           "in equilibrium at this draft",
-                       "adjust the densities or the draft, or set [hydrostatics] "
-                       "accept_imbalance = true (inertia relief then balances the rest)");
-    if (balanced)
-      log.info(stage, s.str() + " (limit 0.1 %)");
-    else
-      log.warning(stage, s.str() +
-                             ": accepted ([hydrostatics] accept_imbalance), inertia relief "
-                             "balances the rest");
-  }
+  out.summary.equilibrium.mass_error = out.mass_error;
+  out.summary.equilibrium.balanced = balanced;
+  out.summary.equilibrium.imbalance_accepted = !balanced && c.hydrostatics.accept_imbalance;
+  std::ostringstream s;
+  s.precision(8);
+  s << "weight m g = " << mass * c.gravity << " N (mass " << mass
+    << " kg) and buoyancy rho g V = " << displaced_mass * c.gravity << " N (V = " << dv.volume
+    << " m^3) differ by " << fmt("%+.4f", 100.0 * out.mass_error) << " %";
+  if (!balanced && !c.hydrostatics.accept_imbalance)
+    throw InputError(c.file.string(),
+                     s.str() +
+                         " (limit 0.1 %): the structure does not float "
+                         "in equilibrium at this draft",
+                     "adjust the densities or the draft, or set [hydrostatics] "
+                     "accept_imbalance = true (inertia relief then balances the rest)");
+  if (balanced)
+    log.info("hydrostatics", s.str() + " (limit 0.1 %)");
+  else
+    log.warning("hydrostatics", s.str() +
+                                    ": accepted ([hydrostatics] accept_imbalance), inertia relief "
+                                    "balances the rest");
+}
 
-  // Static equilibrium and its stresses.
+// The static equilibrium under weight and still-water pressure and its checks (the summary's
+// "equilibrium" record); logs them.
+StaticEquilibrium solve_static_equilibrium(const ShellModel& model, const WettedSurface& wetted,
+                                           const PressureStiffnessOptions& po,
+                                           HydrostaticsOutcome& out, Log& log) {
   Stopwatch watch;
   PressureStiffnessOptions complete = po;
   complete.formulation = PressureFormulation::complete;
-  const StaticEquilibrium eq = static_equilibrium(model, wetted, complete, true);
+  StaticEquilibrium eq = static_equilibrium(model, wetted, complete, true);
   out.reaction_ratio = eq.reaction_ratio;
+  HydrostaticEquilibriumRecord& e = out.summary.equilibrium;
   // Stress recovery against the carried load (exact by virtual work), and against the continuum
   // resultant of weight and pressure (equal when the body floats in equilibrium).
-  const double resultant_error = (eq.resultant - eq.load_resultant).cwiseAbs().maxCoeff() /
-                                 eq.load_resultant.cwiseAbs().maxCoeff();
+  e.stress_resultant_vs_load = (eq.resultant - eq.load_resultant).cwiseAbs().maxCoeff() /
+                               eq.load_resultant.cwiseAbs().maxCoeff();
   const Eigen::Matrix3d s_exact = equilibrium_stress_resultant(model, wetted, complete);
-  const double resultant_vs_hydrostatic =
+  e.stress_resultant_vs_weight_and_pressure =
       (eq.resultant - s_exact).cwiseAbs().maxCoeff() / s_exact.cwiseAbs().maxCoeff();
   const double length =
       (model.fe_nodes.colwise().maxCoeff() - model.fe_nodes.colwise().minCoeff()).norm();
-  const Eigen::Matrix<double, 6, 1>& res = eq.statics.load_resultant;
-  const double force_imbalance = res.head<3>().norm() / eq.weight;
-  const double moment_imbalance = res.tail<3>().norm() / (eq.weight * length);
-  const double seconds_static = watch.seconds();
-  log.info(stage, "static equilibrium (" + fmt("%.2f", seconds_static) +
-                      " s): load resultant / weight: force " + fmt("%.2e", force_imbalance) +
-                      ", moment / (weight L) " + fmt("%.2e", moment_imbalance) +
-                      "; support reactions after inertia relief / weight " +
-                      fmt("%.2e", eq.reaction_ratio) + "; stress resultant vs load " +
-                      fmt("%.2e", resultant_error) + ", vs weight and pressure alone " +
-                      fmt("%.2e", resultant_vs_hydrostatic));
+  e.load_resultant = eq.statics.load_resultant;
+  e.force_over_weight = e.load_resultant.head<3>().norm() / eq.weight;
+  e.moment_over_weight_length = e.load_resultant.tail<3>().norm() / (eq.weight * length);
+  e.weight = eq.weight;
+  e.buoyancy = eq.buoyancy;
+  e.relief_acceleration = eq.statics.acceleration;
+  e.support_dofs = eq.statics.support;
+  e.reactions = eq.statics.reactions;
+  e.reactions_over_weight = eq.reaction_ratio;
+  out.summary.timing.static_equilibrium = watch.seconds();
+  log.info("hydrostatics",
+           "static equilibrium (" + fmt("%.2f", out.summary.timing.static_equilibrium) +
+               " s): load resultant / weight: force " + fmt("%.2e", e.force_over_weight) +
+               ", moment / (weight L) " + fmt("%.2e", e.moment_over_weight_length) +
+               "; support reactions after inertia relief / weight " +
+               fmt("%.2e", eq.reaction_ratio) + "; stress resultant vs load " +
+               fmt("%.2e", e.stress_resultant_vs_load) + ", vs weight and pressure alone " +
+               fmt("%.2e", e.stress_resultant_vs_weight_and_pressure));
   if (eq.reaction_ratio > 1e-6)
-    log.warning(stage, "the support reactions do not vanish: the static solution is inaccurate");
+    log.warning("hydrostatics",
+                "the support reactions do not vanish: the static solution is inaccurate");
+  return eq;
+}
 
-  // C = Psi^T (K^p + K^g) Psi.
-  watch = Stopwatch();
+// C = Psi^T (K^p + K^g) Psi (K^g of the equilibrium stresses, Riggs's weight term or none, as
+// the formulation selects).
+void modal_hydrostatic_stiffness(const CaseSpec& c, const ModesOutcome& m,
+                                 const WettedSurface& wetted, const StaticEquilibrium& eq,
+                                 const PressureStiffnessOptions& po, HydrostaticsOutcome& out) {
+  Stopwatch watch;
   const Eigen::MatrixXd& psi = m.modes.shapes;
-  const Eigen::MatrixXd cp = modal_pressure_stiffness(model, wetted, psi, po);
-  Eigen::MatrixXd cg = Eigen::MatrixXd::Zero(psi.cols(), psi.cols());
-  std::string second = "none";
-  if (hs.formulation == "complete") {
-    cg = modal_geometric_stiffness(model, eq, psi);
-    second = "geometric stiffness of the equilibrium stresses (6.16)";
-  } else if (hs.formulation == "riggs") {
-    cg = modal_weight_stiffness(model, psi, c.gravity);
-    second = "Riggs's weight term (6.8)";
+  out.pressure_part = modal_pressure_stiffness(m.model, wetted, psi, po);
+  out.second_part = Eigen::MatrixXd::Zero(psi.cols(), psi.cols());
+  out.summary.second_part = "none";
+  if (c.hydrostatics.formulation == "complete") {
+    out.second_part = modal_geometric_stiffness(m.model, eq, psi);
+    out.summary.second_part = "geometric stiffness of the equilibrium stresses (6.16)";
+  } else if (c.hydrostatics.formulation == "riggs") {
+    out.second_part = modal_weight_stiffness(m.model, psi, c.gravity);
+    out.summary.second_part = "Riggs's weight term (6.8)";
   }
-  out.stiffness = cp + cg;
-  out.pressure_part = cp;
-  out.second_part = cg;
-  const double seconds_stiffness = watch.seconds();
+  out.stiffness = out.pressure_part + out.second_part;
+  out.summary.timing.stiffness = watch.seconds();
   out.asymmetry = asymmetry(out.stiffness);
+}
 
+// The rigid block of C against the classical matrix (with the mass, and with m = rho V), the
+// symmetry checks; logs them.
+void check_rigid_block(const CaseSpec& c, const ModesOutcome& m, const DisplacedVolume& dv,
+                       HydrostaticsOutcome& out, Log& log) {
   ClassicalRestoringInput ri;
   ri.displaced = dv;
-  ri.mass = mass;
+  ri.mass = m.mass.mass;
   ri.centre_of_gravity = m.mass.centre_of_gravity;
   ri.water_density = c.water_density;
   ri.gravity = c.gravity;
@@ -156,123 +194,102 @@ HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome
   // After inertia relief the structure carries its weight scaled to the buoyancy (a vertical
   // relief when G is over B): the rigid block is then the classical matrix with m = rho V.
   ClassicalRestoringInput relieved = ri;
-  relieved.mass = displaced_mass;
+  relieved.mass = c.water_density * dv.volume;
   const Matrix6d classical_relieved = classical_restoring(relieved);
-  const double rigid_vs_relieved = (rigid - classical_relieved.transpose()).cwiseAbs().maxCoeff() /
-                                   classical_relieved.cwiseAbs().maxCoeff();
-  const int n = static_cast<int>(psi.cols()), nr = m.modes.rigid_modes;
-  const double flexible_asymmetry =
+  HydrostaticChecksRecord& k = out.summary.checks;
+  k.rigid_block_vs_classical_relieved =
+      (rigid - classical_relieved.transpose()).cwiseAbs().maxCoeff() /
+      classical_relieved.cwiseAbs().maxCoeff();
+  const int n = static_cast<int>(out.stiffness.cols()), nr = m.modes.rigid_modes;
+  k.flexible_block_asymmetry =
       n > nr ? asymmetry(Eigen::MatrixXd(out.stiffness.bottomRightCorner(n - nr, n - nr))) : 0.0;
-  log.info(stage, "C (" + std::to_string(n) + " modes, " + hs.formulation + ", " +
-                      fmt("%.2f", seconds_stiffness) + " s): asymmetry " +
-                      fmt("%.2e", out.asymmetry) + ", rigid block vs classical " +
-                      fmt("%.2e", out.rigid_block_error) + " (vs classical with m = rho V " +
-                      fmt("%.2e", rigid_vs_relieved) + ")");
+  k.asymmetry = out.asymmetry;
+  k.rigid_block_vs_classical = out.rigid_block_error;
+  log.info("hydrostatics", "C (" + std::to_string(n) + " modes, " + c.hydrostatics.formulation +
+                               ", " + fmt("%.2f", out.summary.timing.stiffness) +
+                               " s): asymmetry " + fmt("%.2e", out.asymmetry) +
+                               ", rigid block vs classical " + fmt("%.2e", out.rigid_block_error) +
+                               " (vs classical with m = rho V " +
+                               fmt("%.2e", k.rigid_block_vs_classical_relieved) + ")");
+}
 
+}  // namespace
+
+HydrostaticsOutcome compute_hydrostatics(const CaseSpec& c, const ModesOutcome& m, Log& log) {
+  require_shell_model(c);
+  HydrostaticsOutcome out;
+  const PressureStiffnessOptions po = pressure_options(c);
+  const WettedSurface wetted = wetted_surface(m.model, po);
+  const DisplacedVolume dv = displaced_volume(wetted.mesh);
+  describe_wetted_surface(c, po, wetted, dv, out.summary, log);
+  check_weight_balance(c, m.mass.mass, dv, out, log);
+  const StaticEquilibrium eq = solve_static_equilibrium(m.model, wetted, po, out, log);
+  modal_hydrostatic_stiffness(c, m, wetted, eq, po, out);
+  check_rigid_block(c, m, dv, out, log);
   // Frequencies with the dry modal mass (no added mass: not the wet frequencies).
-  const Eigen::MatrixXd km = m.modes.modal_stiffness;
-  const Eigen::VectorXd f_with = frequencies_hz(m.modes.modal_mass, km + out.stiffness);
-  const Eigen::VectorXd f_without = frequencies_hz(m.modes.modal_mass, km + cp);
-
-  // Tables.
-  watch = Stopwatch();
-  const std::filesystem::path dir = out_dir / "hydrostatics";
-  CsvTable stiffness({"i", "j", "value"}), parts({"i", "j", "pressure", "geometric"}),
-      classical({"i", "j", "value"});
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      stiffness.add_row(
-          {static_cast<long long>(i + 1), static_cast<long long>(j + 1), out.stiffness(i, j)});
-      parts.add_row(
-          {static_cast<long long>(i + 1), static_cast<long long>(j + 1), cp(i, j), cg(i, j)});
-    }
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
-      classical.add_row(
-          {static_cast<long long>(i + 1), static_cast<long long>(j + 1), out.classical(i, j)});
-  const std::vector<Eigen::Vector3d> nf = element_membrane_forces(model, eq);
-  CsvTable stresses({"element", "set", "n11", "n22", "n12"});
-  for (int e = 0; e < model.mesh.element_count(); ++e) {
-    const int g = model.mesh.elements[static_cast<std::size_t>(e)].group;
-    const Eigen::Vector3d& v = nf[static_cast<std::size_t>(e)];
-    stresses.add_row({static_cast<long long>(e + 1),
-                      model.mesh.group_names[static_cast<std::size_t>(g)], v(0), v(1), v(2)});
-  }
-  stiffness.write(dir / "stiffness.csv");
-  parts.write(dir / "stiffness_parts.csv");
-  classical.write(dir / "classical.csv");
-  stresses.write(dir / "equilibrium_stresses.csv");
-
-  nlohmann::json& s = out.summary;
-  s["case"] = c.name;
-  s["command"] = "hydrostatics";
-  s["formulation"] = hs.formulation;
-  s["second_part"] = second;
-  s["wetted_sets"] = po.wetted_sets;
-  s["face_offset"] = po.face_offset;
-  s["wetted_triangles"] = static_cast<long long>(wetted.triangles.size());
-  s["wetted_area_m2"] = wetted.area;
-  s["modes"] = n;
-  s["rigid_modes"] = nr;
-  s["displaced_volume_m3"] = dv.volume;
-  s["centre_of_buoyancy_m"] = detail::json_array(dv.centre_of_buoyancy);
-  s["waterplane_area_m2"] = dv.waterplane_area;
-  s["mass_kg"] = mass;
-  s["cg_m"] = detail::json_array(m.mass.centre_of_gravity);
-  s["equilibrium"] = {
-      {"weight_N", eq.weight},
-      {"buoyancy_N", eq.buoyancy},
-      {"mass_error", out.mass_error},
-      {"balanced", balanced},
-      {"imbalance_accepted", !balanced && hs.accept_imbalance},
-      {"load_resultant", detail::json_array(res)},
-      {"force_resultant_over_weight", force_imbalance},
-      {"moment_resultant_over_weight_length", moment_imbalance},
-      {"inertia_relief_acceleration", detail::json_array(eq.statics.acceleration)},
-      {"support_dofs", eq.statics.support},
-      {"reactions_N", detail::json_array(eq.statics.reactions)},
-      {"reactions_over_weight", eq.reaction_ratio},
-      {"stress_resultant_vs_load", resultant_error},
-      {"stress_resultant_vs_weight_and_pressure", resultant_vs_hydrostatic},
-      {"definition",
-       "static solve under weight and still-water pressure on a 3-2-1 support after inertia "
-       "relief; reactions_over_weight = max |reaction| / (m g); stress_resultant_vs_load = max "
-       "|sum A S - S_f| / max |S_f|, S_f from the carried load (weight, pressure, relief); "
-       "stress_resultant_vs_weight_and_pressure: the same against int sigma dO of weight and "
-       "pressure alone (differs by the relief of an imbalance)"}};
-  s["checks"] = {
-      {"asymmetry", out.asymmetry},
-      {"flexible_block_asymmetry", flexible_asymmetry},
-      {"rigid_block_vs_classical", out.rigid_block_error},
-      {"rigid_block_vs_classical_relieved", rigid_vs_relieved},
-      {"definition",
-       "asymmetry = max |C - C^T| / max |C|; rigid_block_vs_classical = max |C_rigid - "
-       "classical^T| / max |classical| (classical.csv is in WAMIT order, row = force); "
-       "_relieved: against the classical matrix with m = rho V (the weight the structure carries "
-       "after inertia relief; the two agree when weight balances buoyancy)"}};
-  s["frequencies_dry_mass_hz"] = {
-      {"with_hydrostatic_stiffness", detail::json_array(f_with)},
-      {"without_geometric_part", detail::json_array(f_without)},
-      {"note",
-       "eigenvalues of Psi^T M Psi with Psi^T K_structure Psi + C: the dry modal mass, no added "
-       "mass (the wet frequencies need the generalized added mass of the flexible modes)"}};
-  s["timing_s"] = {{"static_equilibrium", seconds_static},
-                   {"stiffness", seconds_stiffness},
-                   {"write", watch.seconds()},
-                   {"total", total.seconds()}};
-  write_json(dir / "summary.json", s);
+  const Eigen::MatrixXd& km = m.modes.modal_stiffness;
+  out.summary.frequencies_with_stiffness = frequencies_hz(m.modes.modal_mass, km + out.stiffness);
+  out.summary.frequencies_without_geometric_part =
+      frequencies_hz(m.modes.modal_mass, km + out.pressure_part);
+  out.membrane_forces = element_membrane_forces(m.model, eq);
+  out.summary.modes = static_cast<int>(m.modes.shapes.cols());
+  out.summary.rigid_modes = m.modes.rigid_modes;
+  out.summary.mass = m.mass.mass;
+  out.summary.centre_of_gravity = m.mass.centre_of_gravity;
   return out;
 }
+
+HydrostaticsTablesRecord hydrostatics_tables_record(const ModesOutcome& m,
+                                                    const HydrostaticsOutcome& h) {
+  HydrostaticsTablesRecord t{h.stiffness, h.pressure_part,   h.second_part,
+                             h.classical, h.membrane_forces, {}};
+  for (const MeshElement& e : m.model.mesh.elements)
+    t.element_sets.push_back(m.model.mesh.group_names[static_cast<std::size_t>(e.group)]);
+  return t;
+}
+
+HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome& m,
+                                           const std::filesystem::path& out_dir, Log& log) {
+  require_shell_model(c);
+  Stopwatch total;
+  HydrostaticsOutcome out = compute_hydrostatics(c, m, log);
+  Stopwatch watch;
+  const std::filesystem::path dir = out_dir / "hydrostatics";
+  write_hydrostatics_tables(dir, hydrostatics_tables_record(m, out));
+  out.summary.timing.write = watch.seconds();
+  out.summary.timing.total = total.seconds();
+  write_json(dir / "summary.json", hydrostatics_summary_json(out.summary));
+  return out;
+}
+
+namespace {
+
+// The short printed summary of `flexwave hydrostatics`.
+void print_hydrostatics(const CaseSpec& c, const HydrostaticsOutcome& h,
+                        const std::filesystem::path& dir, const Log& log) {
+  const HydrostaticEquilibriumRecord& e = h.summary.equilibrium;
+  std::printf("\n== flexwave hydrostatics: %s (%s)\n", c.name.c_str(),
+              c.hydrostatics.formulation.c_str());
+  std::printf("   weight %.8g N, buoyancy %.8g N (%+.4f %%); reactions / weight %.2e\n", e.weight,
+              e.buoyancy, 100.0 * h.mass_error, h.reaction_ratio);
+  std::printf("   C: %d modes, asymmetry %.2e, rigid block vs classical %.2e\n",
+              static_cast<int>(h.stiffness.rows()), h.asymmetry, h.rigid_block_error);
+  std::printf("   C33 %.6g N/m, C44 %.6g N m, C55 %.6g N m (classical %.6g, %.6g, %.6g)\n",
+              h.stiffness(2, 2), h.stiffness(3, 3), h.stiffness(4, 4), h.classical(2, 2),
+              h.classical(3, 3), h.classical(4, 4));
+  for (Eigen::Index j = 6; j < h.stiffness.rows(); ++j)
+    std::printf("   mode %2d: C_jj %.6g\n", static_cast<int>(j + 1), h.stiffness(j, j));
+  std::printf("   results in %s (%.1f s)\n", (dir / "hydrostatics").string().c_str(),
+              log.elapsed());
+}
+
+}  // namespace
 
 int run_hydrostatics(const CaseSpec& c, const RunOptions& opt) {
   Log log(opt.quiet);
   const std::filesystem::path dir = output_directory(c, opt);
   log.info("hydrostatics", "case '" + c.name + "' from " + c.file.string() + " -> " + dir.string());
-  if (c.rigid)
-    throw InputError(c.file.string(),
-                     "flexwave hydrostatics needs a shell model ([structure] rigid = true here)",
-                     "the classical restoring matrix of a rigid case is in `flexwave hydro` "
-                     "(hydro/restoring.csv)");
+  require_shell_model(c);
   write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << c.effective_settings; });
   ModesStageOptions mo;
   mo.write_mode_shapes = false;
@@ -283,28 +300,13 @@ int run_hydrostatics(const CaseSpec& c, const RunOptions& opt) {
   summary["case"] = c.name;
   summary["description"] = c.description;
   summary["command"] = "hydrostatics";
-  summary["modes"] = m.summary;
-  summary["hydrostatics"] = h.summary;
-  summary["timing_s"]["modes"] = m.summary["seconds"];
-  summary["timing_s"]["hydrostatics"] = h.summary["timing_s"]["total"];
+  summary["modes"] = modes_summary_json(modes_summary_record(m));
+  summary["hydrostatics"] = hydrostatics_summary_json(h.summary);
+  summary["timing_s"]["modes"] = m.summary.seconds;
+  summary["timing_s"]["hydrostatics"] = h.summary.timing.total;
   summary["timing_s"]["total"] = log.elapsed();
   write_json(dir / "summary.json", summary);
-
-  const nlohmann::json& s = h.summary;
-  std::printf("\n== flexwave hydrostatics: %s (%s)\n", c.name.c_str(),
-              c.hydrostatics.formulation.c_str());
-  std::printf("   weight %.8g N, buoyancy %.8g N (%+.4f %%); reactions / weight %.2e\n",
-              s["equilibrium"]["weight_N"].get<double>(),
-              s["equilibrium"]["buoyancy_N"].get<double>(), 100.0 * h.mass_error, h.reaction_ratio);
-  std::printf("   C: %d modes, asymmetry %.2e, rigid block vs classical %.2e\n",
-              static_cast<int>(h.stiffness.rows()), h.asymmetry, h.rigid_block_error);
-  std::printf("   C33 %.6g N/m, C44 %.6g N m, C55 %.6g N m (classical %.6g, %.6g, %.6g)\n",
-              h.stiffness(2, 2), h.stiffness(3, 3), h.stiffness(4, 4), h.classical(2, 2),
-              h.classical(3, 3), h.classical(4, 4));
-  for (Eigen::Index j = 6; j < h.stiffness.rows(); ++j)
-    std::printf("   mode %2d: C_jj %.6g\n", static_cast<int>(j + 1), h.stiffness(j, j));
-  std::printf("   results in %s (%.1f s)\n", (dir / "hydrostatics").string().c_str(),
-              log.elapsed());
+  print_hydrostatics(c, h, dir, log);
   return h.reaction_ratio <= 1e-6 ? 0 : 1;
 }
 

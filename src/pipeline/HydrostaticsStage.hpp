@@ -15,12 +15,13 @@
 
 #include <Eigen/Core>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/CaseSpec.hpp"
 #include "core/Log.hpp"
 #include "hydrostatics/ClassicalRestoring.hpp"
+#include "io/HydrostaticsWriter.hpp"
 #include "pipeline/ModesStage.hpp"
 #include "pipeline/Pipeline.hpp"
 
@@ -30,15 +31,22 @@ struct HydrostaticsOutcome {
   Eigen::MatrixXd stiffness;                   // C, n_modes x n_modes, row = test mode
   Eigen::MatrixXd pressure_part, second_part;  // C = pressure_part + second_part (K^g, weight)
   Matrix6d classical = Matrix6d::Zero();
-  double asymmetry = 0.0;          // max |C - C^T| / max |C|
-  double rigid_block_error = 0.0;  // max |C_rigid - classical^T| / max |classical|
-  double reaction_ratio = 0.0;     // support reactions / weight after inertia relief
-  double mass_error = 0.0;         // (m - rho V) / (rho V)
-  nlohmann::json summary;          // hydrostatics/summary.json
+  double asymmetry = 0.0;                        // max |C - C^T| / max |C|
+  double rigid_block_error = 0.0;                // max |C_rigid - classical^T| / max |classical|
+  double reaction_ratio = 0.0;                   // support reactions / weight after inertia relief
+  double mass_error = 0.0;                       // (m - rho V) / (rho V)
+  std::vector<Eigen::Vector3d> membrane_forces;  // (n11, n22, n12) of the equilibrium, per element
+  HydrostaticsSummaryRecord summary;             // hydrostatics/summary.json
 };
 
-// Runs the stage on the modes of stage 1 and writes out_dir/hydrostatics/. Throws InputError for
-// a rigid case and for weight that does not balance buoyancy (unless accepted).
+// The stage's computation on the modes of stage 1 (timing.write and timing.total of the summary
+// are left to the caller). Throws InputError for a rigid case and for weight that does not
+// balance buoyancy (unless accepted).
+HydrostaticsOutcome compute_hydrostatics(const CaseSpec& c, const ModesOutcome& modes, Log& log);
+// The tables of out_dir/hydrostatics/ as an io record (the elements' sets from the modes' mesh).
+HydrostaticsTablesRecord hydrostatics_tables_record(const ModesOutcome& modes,
+                                                    const HydrostaticsOutcome& h);
+// compute_hydrostatics, then the tables and summary.json of out_dir/hydrostatics/.
 HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome& modes,
                                            const std::filesystem::path& out_dir, Log& log);
 

@@ -85,10 +85,9 @@ bool edges_fit(const std::vector<ContourPanel>& panels, int width, int height) {
 }
 
 std::string mode_kind(const ModesOutcome& m, int j) {
-  const auto& types = m.summary["mode_types"];
-  return types.is_array() && j < static_cast<int>(types.size())
-             ? types[static_cast<std::size_t>(j)].get<std::string>()
-             : m.modes.kind[static_cast<std::size_t>(j)];
+  const std::vector<std::string>& types = m.summary.mode_types;
+  return j < static_cast<int>(types.size()) ? types[static_cast<std::size_t>(j)]
+                                            : m.modes.kind[static_cast<std::size_t>(j)];
 }
 
 // Mode j (0-based) as deformed meshes: the structural mesh and, when r is given, the fluid mesh
@@ -262,10 +261,9 @@ std::vector<std::filesystem::path> write_mode_images(const CaseSpec& c, const Mo
     char label[96], title[160], file[32];
     std::snprintf(label, sizeof label, "structural mesh, %d elements", mesh.element_count());
     const double f = m.modes.omega(j) / (2 * std::numbers::pi);
-    const auto& types = m.summary["mode_types"];
-    const std::string kind = types.is_array() && j < static_cast<int>(types.size())
-                                 ? types[static_cast<std::size_t>(j)].get<std::string>()
-                                 : m.modes.kind[j];
+    const std::vector<std::string>& types = m.summary.mode_types;
+    const std::string kind =
+        j < static_cast<int>(types.size()) ? types[static_cast<std::size_t>(j)] : m.modes.kind[j];
     std::snprintf(title, sizeof title, "%s: dry mode %d, %.4g Hz (%s)", c.name.c_str(), j + 1, f,
                   kind.c_str());
     std::snprintf(file, sizeof file, "mode_%02d.png", j + 1);

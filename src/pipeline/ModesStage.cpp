@@ -3,17 +3,12 @@
 #include "pipeline/ModesStage.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "core/Error.hpp"
-#include "io/JsonWriter.hpp"
-#include "io/TableWriter.hpp"
-#include "io/VtuWriter.hpp"
 #include "pipeline/CaseModels.hpp"
 #include "pipeline/Format.hpp"
 #include "solver/structure/ModeClassification.hpp"
-#include "solver/structure/StressRecovery.hpp"
 
 namespace flexwave {
 namespace {
@@ -67,16 +62,6 @@ MassProperties rigid_mass_properties(const CaseSpec& c, const DisplacedVolume& v
   return p;
 }
 
-namespace {
-
-nlohmann::json mat3(const Eigen::Matrix3d& m) {
-  nlohmann::json a = nlohmann::json::array();
-  for (int i = 0; i < 3; ++i) a.push_back(detail::json_array(m.row(i).transpose()));
-  return a;
-}
-
-}  // namespace
-
 std::string EquilibriumCheck::text() const {
   if (!available)
     return "equilibrium check: no wetted surface in the case (no [fluid]), not checked";
@@ -89,58 +74,52 @@ std::string EquilibriumCheck::text() const {
   return s.str();
 }
 
-ModesOutcome run_modes_stage(const CaseSpec& c, const std::filesystem::path& out_dir, Log& log,
-                             const ModesStageOptions& opt) {
+namespace {
+
+// A rigid case's six rigid-body modes about the origin and their 6 x 6 mass matrix.
+void set_rigid_modes(const CaseSpec& c, const SurfaceMesh& smesh, ModesOutcome& out) {
+  out.mass = rigid_mass_properties(c, out.displaced);
+  out.model.mesh = smesh;
+  out.model.fe_nodes = smesh.nodes;
+  out.modes.rigid_modes = 6;
+  out.modes.shapes = rigid_body_modes(out.model);
+  out.modes.omega = Eigen::VectorXd::Zero(6);
+  Eigen::MatrixXd mr = Eigen::MatrixXd::Zero(6, 6);
+  const Eigen::Vector3d& g = out.mass.centre_of_gravity;
+  Eigen::Matrix3d gx;
+  gx << 0, -g.z(), g.y(), g.z(), 0, -g.x(), -g.y(), g.x(), 0;
+  mr.topLeftCorner<3, 3>() = out.mass.mass * Eigen::Matrix3d::Identity();
+  mr.topRightCorner<3, 3>() = -out.mass.mass * gx;
+  mr.bottomLeftCorner<3, 3>() = out.mass.mass * gx;
+  mr.bottomRightCorner<3, 3>() = out.mass.inertia_origin;
+  out.modes.modal_mass = mr;
+  out.modes.modal_stiffness = Eigen::MatrixXd::Zero(6, 6);
+  out.modes.kind = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  out.modes.normalisation.assign(6, "rigid");
+}
+
+// A flexible case: the shell model, its mass properties and the dry modal analysis.
+void solve_flexible_modes(const CaseSpec& c, ModesOutcome& out, Log& log, const Stopwatch& watch) {
   const std::string stage = "modes";
-  ModesOutcome out;
-  Stopwatch watch;
-  SurfaceMesh smesh = build_structural_mesh(c);
-  log.info(stage, "structural mesh: " + std::to_string(smesh.node_count()) + " nodes, " +
-                      std::to_string(smesh.element_count()) + " elements, " +
-                      std::to_string(smesh.group_names.size()) + " element sets");
-  if (!c.fluid.generator.empty() || !c.fluid.file.empty()) {
-    out.displaced = displaced_volume(build_fluid_mesh(c));
-  }
-  const std::filesystem::path dir = out_dir / "modes";
+  out.model = build_shell_model(c);
+  log.info(stage, "assembled " + std::to_string(out.model.dof_count()) + " dofs (" +
+                      std::to_string(out.model.fe_nodes.rows()) +
+                      " nodes with the quad centres) in " + fmt("%.2f", watch.seconds()) + " s");
+  out.mass = mass_properties(out.model);
+  ModalOptions mo;
+  mo.flexible_modes = c.flexible_modes;
+  mo.reference_point = c.reference_point;
+  mo.reference_direction = c.reference_direction;
+  out.modes = run_modal_analysis(out.model, mo);
+  log.info(stage,
+           out.modes.summary.message + " (" + fmt("%.2f", out.modes.summary.seconds) + " s)");
+  if (out.modes.summary.rigid_to_flexible_ratio > 1e-6)
+    log.warning(stage,
+                "the six rigid eigenvalues are not clearly zero: check the model for a mechanism");
+}
 
-  if (c.rigid) {
-    out.mass = rigid_mass_properties(c, out.displaced);
-    out.model.mesh = smesh;
-    out.model.fe_nodes = smesh.nodes;
-    out.modes.rigid_modes = 6;
-    out.modes.shapes = rigid_body_modes(out.model);
-    out.modes.omega = Eigen::VectorXd::Zero(6);
-    Eigen::MatrixXd mr = Eigen::MatrixXd::Zero(6, 6);
-    const Eigen::Vector3d& g = out.mass.centre_of_gravity;
-    Eigen::Matrix3d gx;
-    gx << 0, -g.z(), g.y(), g.z(), 0, -g.x(), -g.y(), g.x(), 0;
-    mr.topLeftCorner<3, 3>() = out.mass.mass * Eigen::Matrix3d::Identity();
-    mr.topRightCorner<3, 3>() = -out.mass.mass * gx;
-    mr.bottomLeftCorner<3, 3>() = out.mass.mass * gx;
-    mr.bottomRightCorner<3, 3>() = out.mass.inertia_origin;
-    out.modes.modal_mass = mr;
-    out.modes.modal_stiffness = Eigen::MatrixXd::Zero(6, 6);
-    out.modes.kind = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-    out.modes.normalisation.assign(6, "rigid");
-  } else {
-    out.model = build_shell_model(c);
-    log.info(stage, "assembled " + std::to_string(out.model.dof_count()) + " dofs (" +
-                        std::to_string(out.model.fe_nodes.rows()) +
-                        " nodes with the quad centres) in " + fmt("%.2f", watch.seconds()) + " s");
-    out.mass = mass_properties(out.model);
-    ModalOptions mo;
-    mo.flexible_modes = c.flexible_modes;
-    mo.reference_point = c.reference_point;
-    mo.reference_direction = c.reference_direction;
-    out.modes = run_modal_analysis(out.model, mo);
-    log.info(stage,
-             out.modes.summary.message + " (" + fmt("%.2f", out.modes.summary.seconds) + " s)");
-    if (out.modes.summary.rigid_to_flexible_ratio > 1e-6)
-      log.warning(
-          stage, "the six rigid eigenvalues are not clearly zero: check the model for a mechanism");
-  }
-
-  // Mass, CoG, inertia and the equilibrium check.
+// Logs the mass, the centre of gravity, the inertia about G and the equilibrium check.
+void log_mass_properties(const ModesOutcome& out, Log& log) {
   const MassProperties& mp = out.mass;
   std::ostringstream ms;
   ms.precision(6);
@@ -148,15 +127,15 @@ ModesOutcome run_modes_stage(const CaseSpec& c, const std::filesystem::path& out
      << mp.centre_of_gravity.y() << ", " << mp.centre_of_gravity.z()
      << ") m, inertia about G (Ixx, Iyy, Izz) (" << mp.inertia_cog(0, 0) << ", "
      << mp.inertia_cog(1, 1) << ", " << mp.inertia_cog(2, 2) << ") kg m^2";
-  log.info(stage, ms.str());
-  out.equilibrium =
-      check_equilibrium(mp, out.displaced, c.water_density, mesh_length_scale(out.model.mesh));
+  log.info("modes", ms.str());
   if (out.equilibrium.available && !out.equilibrium.passed)
-    log.warning(stage, out.equilibrium.text());
+    log.warning("modes", out.equilibrium.text());
   else
-    log.info(stage, out.equilibrium.text());
+    log.info("modes", out.equilibrium.text());
+}
 
-  // Mode types along the body (mesh nodes only).
+// Mode types: the rigid modes' kinds, the flexible modes classified along the body (mesh nodes).
+std::vector<std::string> mode_types(const ModesOutcome& out) {
   const int n_modes = static_cast<int>(out.modes.omega.size());
   const int n_mesh = out.model.mesh.node_count();
   std::vector<std::string> type(static_cast<std::size_t>(n_modes));
@@ -170,112 +149,108 @@ ModesOutcome run_modes_stage(const CaseSpec& c, const std::filesystem::path& out
       u.row(i) = out.modes.shapes.col(j).segment<3>(6 * i).transpose();
     type[static_cast<std::size_t>(j)] = classify_mode(out.model.mesh.nodes, u).label();
   }
+  return type;
+}
 
-  // frequencies.csv
-  CsvTable freq({"mode", "kind", "type", "frequency_hz", "omega_rad_s", "period_s", "modal_mass",
-                 "modal_stiffness", "normalisation"});
-  for (int j = 0; j < n_modes; ++j) {
-    const double w = out.modes.omega(j);
-    freq.add_row({static_cast<long long>(j + 1),
-                  j < out.modes.rigid_modes ? std::string("rigid") : std::string("flexible"),
-                  type[static_cast<std::size_t>(j)], w / (2 * kPi), w, w > 0 ? 2 * kPi / w : 0.0,
-                  out.modes.modal_mass(j, j), out.modes.modal_stiffness(j, j),
-                  out.modes.normalisation[static_cast<std::size_t>(j)]});
+// The element stresses of the flexible modes, kept for stress recovery by modal superposition.
+std::vector<std::vector<ElementStress>> flexible_mode_stresses(const ModesOutcome& out) {
+  std::vector<std::vector<ElementStress>> s;
+  for (int j = out.modes.rigid_modes; j < out.modes.omega.size(); ++j)
+    s.push_back(element_stresses(out.model, out.modes.shapes.col(j)));
+  return s;
+}
+
+// The modal stresses as io records (modes numbered from 1).
+std::vector<ModalStressRecord> modal_stress_records(const ModesOutcome& m) {
+  std::vector<ModalStressRecord> records;
+  int mode = m.modes.rigid_modes;
+  for (const std::vector<ElementStress>& per_mode : m.modal_stresses) {
+    ModalStressRecord r;
+    r.mode = ++mode;
+    for (const ElementStress& es : per_mode)
+      r.elements.push_back({es.top, es.bottom, es.top_global, es.bottom_global});
+    records.push_back(std::move(r));
   }
-  freq.write(dir / "frequencies.csv");
-  for (int j = out.modes.rigid_modes; j < n_modes; ++j)
+  return records;
+}
+
+}  // namespace
+
+ModesOutcome compute_modes(const CaseSpec& c, Log& log, const ModesStageOptions& opt) {
+  const std::string stage = "modes";
+  ModesOutcome out;
+  Stopwatch watch;
+  SurfaceMesh smesh = build_structural_mesh(c);
+  log.info(stage, "structural mesh: " + std::to_string(smesh.node_count()) + " nodes, " +
+                      std::to_string(smesh.element_count()) + " elements, " +
+                      std::to_string(smesh.group_names.size()) + " element sets");
+  if (!c.fluid.generator.empty() || !c.fluid.file.empty())
+    out.displaced = displaced_volume(build_fluid_mesh(c));
+  out.rigid = c.rigid;
+  if (c.rigid)
+    set_rigid_modes(c, smesh, out);
+  else
+    solve_flexible_modes(c, out, log, watch);
+  out.equilibrium = check_equilibrium(out.mass, out.displaced, c.water_density,
+                                      mesh_length_scale(out.model.mesh));
+  log_mass_properties(out, log);
+  out.summary.mode_types = mode_types(out);
+  for (int j = out.modes.rigid_modes; j < out.modes.omega.size(); ++j)
     log.info(stage, "mode " + std::to_string(j + 1) + ": " +
                         fmt("%.4f", out.modes.omega(j) / (2 * kPi)) + " Hz, " +
-                        type[static_cast<std::size_t>(j)]);
+                        out.summary.mode_types[static_cast<std::size_t>(j)]);
+  if (opt.write_mode_shapes && !c.rigid) out.modal_stresses = flexible_mode_stresses(out);
+  return out;
+}
 
-  // Modal mass and stiffness matrices (rigid block not diagonal).
-  CsvTable mm({"i", "j", "modal_mass", "modal_stiffness"});
-  for (int i = 0; i < n_modes; ++i)
-    for (int j = 0; j < n_modes; ++j)
-      mm.add_row({static_cast<long long>(i + 1), static_cast<long long>(j + 1),
-                  out.modes.modal_mass(i, j), out.modes.modal_stiffness(i, j)});
-  mm.write(dir / "modal_matrices.csv");
+void write_modes_files(const ModesOutcome& m, const std::filesystem::path& out_dir,
+                       const ModesStageOptions& opt) {
+  const std::filesystem::path dir = out_dir / "modes";
+  write_mode_tables(dir, {m.modes.omega, m.modes.rigid_modes, m.summary.mode_types,
+                          m.modes.normalisation, m.modes.modal_mass, m.modes.modal_stiffness});
+  if (!opt.write_mode_shapes) return;
+  const std::vector<ModalStressRecord> stresses = modal_stress_records(m);
+  write_mode_shapes(dir, m.model.mesh, m.modes.shapes, m.rigid ? nullptr : &stresses);
+}
 
-  if (opt.write_mode_shapes) {
-    CsvTable shapes({"mode", "node", "x", "y", "z", "ux", "uy", "uz", "rx", "ry", "rz"});
-    std::vector<VtuField> fields;
-    for (int j = 0; j < n_modes; ++j) {
-      Eigen::MatrixXd u(n_mesh, 3), r(n_mesh, 3);
-      for (int i = 0; i < n_mesh; ++i) {
-        const Eigen::Matrix<double, 6, 1> d = out.modes.shapes.col(j).segment<6>(6 * i);
-        u.row(i) = d.head<3>().transpose();
-        r.row(i) = d.tail<3>().transpose();
-        const Eigen::RowVector3d x = out.model.mesh.nodes.row(i);
-        shapes.add_row({static_cast<long long>(j + 1), static_cast<long long>(i + 1), x(0), x(1),
-                        x(2), d(0), d(1), d(2), d(3), d(4), d(5)});
-      }
-      char name[32];
-      std::snprintf(name, sizeof name, "mode_%02d", j + 1);
-      fields.push_back({std::string(name) + "_displacement", u});
-      fields.push_back({std::string(name) + "_rotation", r});
-    }
-    shapes.write(dir / "mode_shapes.csv");
-    std::vector<VtuField> cell_fields;
-    if (!c.rigid) {
-      // Modal stresses (flexible modes), kept for stress recovery by modal superposition.
-      CsvTable st({"mode", "element", "fibre", "s11", "s22", "s12", "sxx", "syy", "szz", "sxy",
-                   "syz", "sxz"});
-      for (int j = out.modes.rigid_modes; j < n_modes; ++j) {
-        const std::vector<ElementStress> s = element_stresses(out.model, out.modes.shapes.col(j));
-        Eigen::MatrixXd vm(out.model.mesh.element_count(), 3);
-        for (int e = 0; e < out.model.mesh.element_count(); ++e) {
-          const ElementStress& es = s[static_cast<std::size_t>(e)];
-          for (int f = 0; f < 2; ++f) {
-            const Eigen::Vector3d& l = f == 0 ? es.top : es.bottom;
-            const Eigen::Matrix3d& g = f == 0 ? es.top_global : es.bottom_global;
-            st.add_row({static_cast<long long>(j + 1), static_cast<long long>(e + 1),
-                        std::string(f == 0 ? "top" : "bottom"), l(0), l(1), l(2), g(0, 0), g(1, 1),
-                        g(2, 2), g(0, 1), g(1, 2), g(0, 2)});
-          }
-          vm.row(e) = es.top.transpose();
-        }
-        char name[40];
-        std::snprintf(name, sizeof name, "mode_%02d_stress_top", j + 1);
-        cell_fields.push_back({name, vm});
-      }
-      st.write(dir / "modal_stresses.csv");
-    }
-    write_vtu(dir / "modes.vtu", out.model.mesh, fields, cell_fields);
-  }
+ModesSummaryRecord modes_summary_record(const ModesOutcome& m) {
+  ModesSummaryRecord r;
+  r.frequencies_hz = m.modes.omega / (2 * kPi);
+  r.mode_types = m.summary.mode_types;
+  r.mass = m.mass.mass;
+  r.centre_of_gravity = m.mass.centre_of_gravity;
+  r.inertia_cog = m.mass.inertia_cog;
+  const EquilibriumCheck& e = m.equilibrium;
+  if (e.available)
+    r.equilibrium = ModesEquilibriumRecord{e.displaced_mass,
+                                           m.displaced.volume,
+                                           m.displaced.centre_of_buoyancy,
+                                           e.mass_error,
+                                           e.horizontal_offset,
+                                           e.gm_transverse,
+                                           e.gm_longitudinal,
+                                           e.passed};
+  r.dofs = m.model.dof_count();
+  r.elements = m.model.mesh.element_count();
+  const ModalSummary& v = m.modes.summary;
+  if (!m.rigid)
+    r.solver = ModalSolverRecord{v.converged,
+                                 v.iterations,
+                                 v.max_residual,
+                                 v.max_orthogonality_error,
+                                 v.rigid_to_flexible_ratio,
+                                 v.shift,
+                                 v.seconds};
+  r.seconds = m.summary.seconds;
+  return r;
+}
 
-  // summary.json "modes" part
-  nlohmann::json& s = out.summary;
-  Eigen::VectorXd fhz = out.modes.omega / (2 * kPi);
-  s["frequencies_hz"] = detail::json_array(fhz);
-  nlohmann::json types = nlohmann::json::array();
-  for (const auto& t : type) types.push_back(t);
-  s["mode_types"] = types;
-  s["mass_kg"] = mp.mass;
-  s["cg_m"] = detail::json_array(mp.centre_of_gravity);
-  s["inertia_cog_kg_m2"] = mat3(mp.inertia_cog);
-  if (out.equilibrium.available) {
-    s["displaced_mass_kg"] = out.equilibrium.displaced_mass;
-    s["displaced_volume_m3"] = out.displaced.volume;
-    s["centre_of_buoyancy_m"] = detail::json_array(out.displaced.centre_of_buoyancy);
-    s["equilibrium"] = {
-        {"mass_error", out.equilibrium.mass_error},
-        {"horizontal_offset_m", detail::json_array(out.equilibrium.horizontal_offset)},
-        {"gm_transverse_m", out.equilibrium.gm_transverse},
-        {"gm_longitudinal_m", out.equilibrium.gm_longitudinal},
-        {"passed", out.equilibrium.passed}};
-  }
-  s["dofs"] = out.model.dof_count();
-  s["elements"] = out.model.mesh.element_count();
-  if (!c.rigid) {
-    s["solver"] = {{"converged", out.modes.summary.converged},
-                   {"iterations", out.modes.summary.iterations},
-                   {"max_residual", out.modes.summary.max_residual},
-                   {"max_orthogonality_error", out.modes.summary.max_orthogonality_error},
-                   {"rigid_to_flexible_ratio", out.modes.summary.rigid_to_flexible_ratio},
-                   {"shift", out.modes.summary.shift},
-                   {"seconds", out.modes.summary.seconds}};
-  }
-  s["seconds"] = watch.seconds();
+ModesOutcome run_modes_stage(const CaseSpec& c, const std::filesystem::path& out_dir, Log& log,
+                             const ModesStageOptions& opt) {
+  Stopwatch watch;
+  ModesOutcome out = compute_modes(c, log, opt);
+  write_modes_files(out, out_dir, opt);
+  out.summary.seconds = watch.seconds();
   return out;
 }
 

@@ -34,7 +34,8 @@ CaseSpec load_case(const std::filesystem::path& path) {
 
 ResponseOutcome solve_response(const CaseSpec& c, const ModesOutcome& m,
                                const std::filesystem::path& dir, Log& log,
-                               const ResponseStageOptions& opt, nlohmann::json* hydrostatics,
+                               const ResponseStageOptions& opt,
+                               std::optional<HydrostaticsSummaryRecord>* hydrostatics,
                                bool write_exports) {
   // The hydrostatic stiffness (flexible: stage 5; rigid: the classical matrix), then the
   // response on both paths.
@@ -89,7 +90,8 @@ int modes_and_summary(const CaseSpec& c, const RunOptions& opt,
   write_atomically(dir / "case_used.toml", [&](std::ostream& os) { os << c.effective_settings; });
   ModesOutcome m = run_modes_stage(c, dir, log);
   const bool run = std::string(command) == "run";
-  nlohmann::json hydrostatics, response;
+  std::optional<HydrostaticsSummaryRecord> hydrostatics;
+  nlohmann::json response;
   std::vector<std::filesystem::path> plots;
   std::vector<std::filesystem::path> field_files;
   std::optional<ResponseOutcome> r;
@@ -110,11 +112,11 @@ int modes_and_summary(const CaseSpec& c, const RunOptions& opt,
   summary["case"] = c.name;
   summary["description"] = c.description;
   summary["command"] = command;
-  summary["modes"] = m.summary;
-  summary["timing_s"]["modes"] = m.summary["seconds"];
-  if (!hydrostatics.is_null()) {
-    summary["hydrostatics"] = hydrostatics;
-    summary["timing_s"]["hydrostatics"] = hydrostatics["timing_s"]["total"];
+  summary["modes"] = modes_summary_json(modes_summary_record(m));
+  summary["timing_s"]["modes"] = m.summary.seconds;
+  if (hydrostatics) {
+    summary["hydrostatics"] = hydrostatics_summary_json(*hydrostatics);
+    summary["timing_s"]["hydrostatics"] = hydrostatics->timing.total;
   }
   if (!response.is_null()) {
     summary["response"] = response;
@@ -130,11 +132,10 @@ int modes_and_summary(const CaseSpec& c, const RunOptions& opt,
               m.mass.centre_of_gravity.z());
   std::printf("   %s\n", m.equilibrium.text().c_str());
   const double two_pi = 2.0 * 3.14159265358979323846;
-  const auto& types = m.summary["mode_types"];
+  const std::vector<std::string>& types = m.summary.mode_types;
   for (int j = m.modes.rigid_modes; j < m.modes.omega.size(); ++j)
     std::printf("   mode %2d  %9.5f Hz  T = %8.4f s  %s\n", j + 1, m.modes.omega(j) / two_pi,
-                two_pi / m.modes.omega(j),
-                types[static_cast<std::size_t>(j)].get<std::string>().c_str());
+                two_pi / m.modes.omega(j), types[static_cast<std::size_t>(j)].c_str());
   for (const auto& f : images) std::printf("   image %s\n", f.string().c_str());
   for (const auto& f : plots)
     if (f.extension() == ".png") std::printf("   plot  %s (and .svg)\n", f.string().c_str());

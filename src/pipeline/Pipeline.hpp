@@ -4,10 +4,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "core/CaseSpec.hpp"
 #include "core/Log.hpp"
+#include "io/HydrostaticsWriter.hpp"
 #include "pipeline/ModesStage.hpp"
 #include "pipeline/ResponseStage.hpp"
 
@@ -34,7 +36,8 @@ int run_all(const CaseSpec& c, const RunOptions& opt);
 // write_exports the WAMIT and NetCDF files of out_dir/response/ (pipeline/HydroExport.hpp).
 ResponseOutcome solve_response(const CaseSpec& c, const ModesOutcome& m,
                                const std::filesystem::path& dir, Log& log,
-                               const ResponseStageOptions& opt, nlohmann::json* hydrostatics,
+                               const ResponseStageOptions& opt,
+                               std::optional<HydrostaticsSummaryRecord>* hydrostatics,
                                bool write_exports = false);
 // The response options of `flexwave run`: the pressures the case's [render] images need, and the
 // VTU/PVD fields of [render] pressure_fields.

@@ -400,12 +400,11 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   }
 
   std::vector<std::string> mode_names;
-  const nlohmann::json& types =
-      m.summary.contains("mode_types") ? m.summary["mode_types"] : nlohmann::json::array();
+  const std::vector<std::string>& types = m.summary.mode_types;
   for (int j = 0; j < nm; ++j)
     mode_names.push_back(j < nr && nr == 6 ? std::string(kRigidNames[j])
                          : j < static_cast<int>(types.size())
-                             ? types[static_cast<std::size_t>(j)].get<std::string>()
+                             ? types[static_cast<std::size_t>(j)]
                              : m.modes.kind[static_cast<std::size_t>(j)]);
 
   // Wet natural frequencies from the fluid path's added mass (periods sorted by frequency).
@@ -515,7 +514,7 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
   s["panels"] = np;
   s["lid_panels"] = n_lid;
   s["symmetry"] = solver.symmetry_description();
-  s["transfer"] = setup.summary;
+  s["transfer"] = transfer_summary_json(setup.summary);
   s["wet_frequencies"] = wet;
   s["output_points"] = nlohmann::json::array();
   for (const RecoveryPoint& p : recovery.points)
@@ -571,7 +570,7 @@ ResponseOutcome run_response_stage(const CaseSpec& c, const ModesOutcome& m,
       "modes 1..6 surge, sway, heave, roll, pitch, yaw about the origin, then the dry flexible "
       "modes (unit displacement at the reference point); phasors of exp(-i omega t) per m of wave "
       "amplitude; phase_deg = lead over the incident wave elevation at the origin";
-  s["timing_s"] = {{"transfer_setup", setup.summary["seconds"]},
+  s["timing_s"] = {{"transfer_setup", transfer_seconds_json(setup.summary)},
                    {"rankine_influence", seconds_rankine},
                    {"fluid", seconds_fluid},
                    {"pressure_transfer", seconds_transfer},

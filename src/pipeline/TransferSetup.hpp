@@ -1,5 +1,5 @@
-// The two transfers of the hydroelastic pipeline (Huang 2004 ch. 3; docs/ARCHITECTURE.md steps 2 and
-// 4), built once per case: the dry modes from the structure's wetted nodes to the fluid panels
+// The two transfers of the hydroelastic pipeline (Huang 2004 ch. 3; docs/ARCHITECTURE.md steps 2
+// and 4), built once per case: the dry modes from the structure's wetted nodes to the fluid panels
 // (pure smoothing, displacement settings of [smoothing]) and the pressure fields from the fluid
 // panels back to the structure's wetted elements (the [smoothing] method, LF-S by default).
 // Everything here depends on the meshes and the modes only; every pressure field of every
@@ -8,12 +8,12 @@
 
 #include <Eigen/Core>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/CaseSpec.hpp"
 #include "core/Log.hpp"
 #include "core/SurfaceMesh.hpp"
+#include "io/TransferWriter.hpp"
 #include "pipeline/ModesStage.hpp"
 #include "transfer/PressureMapping.hpp"
 
@@ -39,7 +39,7 @@ struct TransferSetup {
   // fluid mesh's largest half-extent, m.
   double rotation_arm = 1.0;
   std::unique_ptr<PressureMapping> pressure;
-  nlohmann::json summary;
+  TransferSummary summary;  // the set-up's report (io/TransferWriter's transfer_summary_json)
 };
 
 // Builds both transfers for the case. Throws InputError when a mesh does not lie on the case's

@@ -94,7 +94,7 @@ TEST(BargeResponse, OutputPointsAndWetFrequencies) {
 // Head seas on a barge symmetric about y = 0: no sway, roll, yaw, twist or horizontal bending.
 TEST(BargeResponse, HeadSeasExciteOnlyTheSymmetricModes) {
   const BargeRun& r = barge_run();
-  const auto& types = r.modes.summary["mode_types"];
+  const nlohmann::json types = r.modes.summary.mode_types;
   for (const auto& f : r.response.frequencies) {
     ASSERT_TRUE(f.solved);
     for (const auto* p : {&f.fluid, &f.structure}) {
