@@ -241,8 +241,12 @@ HydrostaticsOutcome compute_hydrostatics(const CaseSpec& c, const ModesOutcome& 
 
 HydrostaticsTablesRecord hydrostatics_tables_record(const ModesOutcome& m,
                                                     const HydrostaticsOutcome& h) {
-  HydrostaticsTablesRecord t{h.stiffness, h.pressure_part,   h.second_part,
-                             h.classical, h.membrane_forces, {}};
+  HydrostaticsTablesRecord t{.stiffness = h.stiffness,
+                             .pressure_part = h.pressure_part,
+                             .second_part = h.second_part,
+                             .classical = h.classical,
+                             .membrane_forces = h.membrane_forces,
+                             .element_sets = {}};
   for (const MeshElement& e : m.model.mesh.elements)
     t.element_sets.push_back(m.model.mesh.group_names[static_cast<std::size_t>(e.group)]);
   return t;

@@ -206,8 +206,12 @@ ModesOutcome compute_modes(const CaseSpec& c, Log& log, const ModesStageOptions&
 void write_modes_files(const ModesOutcome& m, const std::filesystem::path& out_dir,
                        const ModesStageOptions& opt) {
   const std::filesystem::path dir = out_dir / "modes";
-  write_mode_tables(dir, {m.modes.omega, m.modes.rigid_modes, m.summary.mode_types,
-                          m.modes.normalisation, m.modes.modal_mass, m.modes.modal_stiffness});
+  write_mode_tables(dir, {.omega = m.modes.omega,
+                          .rigid_modes = m.modes.rigid_modes,
+                          .types = m.summary.mode_types,
+                          .normalisation = m.modes.normalisation,
+                          .modal_mass = m.modes.modal_mass,
+                          .modal_stiffness = m.modes.modal_stiffness});
   if (!opt.write_mode_shapes) return;
   const std::vector<ModalStressRecord> stresses = modal_stress_records(m);
   write_mode_shapes(dir, m.model.mesh, m.modes.shapes, m.rigid ? nullptr : &stresses);
@@ -222,25 +226,25 @@ ModesSummaryRecord modes_summary_record(const ModesOutcome& m) {
   r.inertia_cog = m.mass.inertia_cog;
   const EquilibriumCheck& e = m.equilibrium;
   if (e.available)
-    r.equilibrium = ModesEquilibriumRecord{e.displaced_mass,
-                                           m.displaced.volume,
-                                           m.displaced.centre_of_buoyancy,
-                                           e.mass_error,
-                                           e.horizontal_offset,
-                                           e.gm_transverse,
-                                           e.gm_longitudinal,
-                                           e.passed};
+    r.equilibrium = ModesEquilibriumRecord{.displaced_mass = e.displaced_mass,
+                                           .displaced_volume = m.displaced.volume,
+                                           .centre_of_buoyancy = m.displaced.centre_of_buoyancy,
+                                           .mass_error = e.mass_error,
+                                           .horizontal_offset = e.horizontal_offset,
+                                           .gm_transverse = e.gm_transverse,
+                                           .gm_longitudinal = e.gm_longitudinal,
+                                           .passed = e.passed};
   r.dofs = m.model.dof_count();
   r.elements = m.model.mesh.element_count();
   const ModalSummary& v = m.modes.summary;
   if (!m.rigid)
-    r.solver = ModalSolverRecord{v.converged,
-                                 v.iterations,
-                                 v.max_residual,
-                                 v.max_orthogonality_error,
-                                 v.rigid_to_flexible_ratio,
-                                 v.shift,
-                                 v.seconds};
+    r.solver = ModalSolverRecord{.converged = v.converged,
+                                 .iterations = v.iterations,
+                                 .max_residual = v.max_residual,
+                                 .max_orthogonality_error = v.max_orthogonality_error,
+                                 .rigid_to_flexible_ratio = v.rigid_to_flexible_ratio,
+                                 .shift = v.shift,
+                                 .seconds = v.seconds};
   r.seconds = m.summary.seconds;
   return r;
 }

@@ -180,15 +180,15 @@ TransferSetup build_mode_transfer(const CaseSpec& c, const ModesOutcome& m, Log&
                                                                : " (exact ones used)")
                                 : std::string()) +
                            " (" + fmt("%.2f", seconds_modes) + " s)");
-  t.summary = {static_cast<int>(t.source_nodes.size()),
-               static_cast<long long>(t.wetted_elements.size()),
-               np,
-               rep.element_size,
-               t.rigid_normal_error,
-               sp.transfer_rigid_modes,
-               rep.max_target_distance,
-               seconds_modes,
-               std::nullopt};
+  t.summary = {.structural_source_nodes = static_cast<int>(t.source_nodes.size()),
+               .wetted_structural_elements = static_cast<long long>(t.wetted_elements.size()),
+               .fluid_panels = np,
+               .mode_smoothing_element_size = rep.element_size,
+               .rigid_mode_normal_error = t.rigid_normal_error,
+               .rigid_modes_transferred = sp.transfer_rigid_modes,
+               .max_fluid_point_distance = rep.max_target_distance,
+               .seconds_modes = seconds_modes,
+               .pressure = std::nullopt};
   return t;
 }
 
@@ -213,8 +213,10 @@ void add_pressure_transfer(const CaseSpec& c, const ModesOutcome& m, TransferSet
                             fluid_panels(t.fluid, t.centroid_modes), std::move(st), po);
   log.info("transfer", "pressures to the structure: " + t.pressure->summary().text() + " (" +
                            fmt("%.2f", watch.seconds()) + " s)");
-  t.summary.pressure = PressureTransferSummary{h_pressure, std::string(to_string(sp.method)),
-                                               po.lambda, watch.seconds()};
+  t.summary.pressure = PressureTransferSummary{.smoothing_element_size = h_pressure,
+                                               .method = to_string(sp.method),
+                                               .lambda = po.lambda,
+                                               .seconds = watch.seconds()};
 }
 
 TransferSetup build_transfers(const CaseSpec& c, const ModesOutcome& m, Log& log) {
