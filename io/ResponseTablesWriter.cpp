@@ -122,26 +122,6 @@ nlohmann::json path_differences_json(const ResponsePathDifferences& d) {
        "path"}};
 }
 
-// The transfer's set-up times, s.
-nlohmann::json transfer_seconds_json(const ResponseTransferRecord& t) {
-  return {{"modes", t.seconds_modes}, {"pressure_setup", t.seconds_pressure_setup}};
-}
-
-// summary.json "transfer".
-nlohmann::json transfer_json(const ResponseTransferRecord& t) {
-  return {{"structural_source_nodes", t.structural_source_nodes},
-          {"wetted_structural_elements", t.wetted_structural_elements},
-          {"fluid_panels", t.fluid_panels},
-          {"mode_smoothing_element_size_m", t.mode_smoothing_element_size_m},
-          {"rigid_mode_normal_error_of_the_transfer", t.rigid_mode_normal_error_of_the_transfer},
-          {"rigid_modes_on_the_panels", t.rigid_modes_on_the_panels},
-          {"max_fluid_point_distance_m", t.max_fluid_point_distance_m},
-          {"pressure_smoothing_element_size_m", t.pressure_smoothing_element_size_m},
-          {"pressure_method", t.pressure_method},
-          {"lambda", t.lambda},
-          {"seconds", transfer_seconds_json(t)}};
-}
-
 // One entry of summary.json "wet_frequencies" (null: no frequency without C's geometric part).
 nlohmann::json wet_frequency_json(const WetFrequencyRecord& w) {
   return {{"mode", w.mode},
@@ -190,7 +170,7 @@ void add_lists(const ResponseSummary& s, nlohmann::json& j) {
                           {"heading_deg", p.heading_deg}});
   j["failed_periods"] = nlohmann::json::array();
   for (const FailedPeriodRecord& f : s.failed_periods)
-    j["failed_periods"].push_back({{"period_s", f.period_s}, {"message", f.message}});
+    j["failed_periods"].push_back({{"period_s", f.period}, {"message", f.message}});
 }
 
 }  // namespace
@@ -222,7 +202,7 @@ nlohmann::json response_summary_json(const ResponseSummary& s) {
   j["panels"] = s.panels;
   j["lid_panels"] = s.lid_panels;
   j["symmetry"] = s.symmetry;
-  j["transfer"] = transfer_json(s.transfer);
+  j["transfer"] = transfer_summary_json(s.transfer);
   add_lists(s, j);
   j["path_difference"] = path_differences_json(s.path_difference);
   j["conventions"] =

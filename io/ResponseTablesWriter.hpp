@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "io/TransferWriter.hpp"
+
 namespace flexwave {
 
 // One wet natural frequency (a row of wet_frequencies.csv and of the summary).
@@ -64,24 +66,6 @@ struct ResponsePeakRecord {
   double period_s = 0, heading_deg = 0;
 };
 
-struct FailedPeriodRecord {
-  double period_s = 0;
-  std::string message;
-};
-
-// summary.json "transfer": the mode and pressure transfers of the case.
-struct ResponseTransferRecord {
-  long long structural_source_nodes = 0, wetted_structural_elements = 0, fluid_panels = 0;
-  double mode_smoothing_element_size_m = 0;
-  std::vector<double> rigid_mode_normal_error_of_the_transfer;  // per rigid mode
-  std::string rigid_modes_on_the_panels;                        // "transferred" or "exact"
-  double max_fluid_point_distance_m = 0;
-  double pressure_smoothing_element_size_m = 0;
-  std::string pressure_method;
-  double lambda = 0;
-  double seconds_modes = 0, seconds_pressure_setup = 0;  // "seconds": {modes, pressure_setup}
-};
-
 // summary.json "timing_s", s ("transfer_setup" is the transfer's "seconds").
 struct ResponseTimings {
   double rankine_influence = 0, fluid = 0, pressure_transfer = 0, motions_and_recovery = 0;
@@ -95,7 +79,7 @@ struct ResponseSummary {
   std::vector<std::string> modes;  // the mode names: surge .. yaw, then the flexible modes' types
   int panels = 0, lid_panels = 0;
   std::string symmetry;
-  ResponseTransferRecord transfer;
+  TransferSummary transfer;  // "transfer" (io/TransferWriter.hpp)
   std::vector<WetFrequencyRecord> wet_frequencies;
   std::vector<OutputPointRecord> output_points;
   std::vector<ResponsePeakRecord> peaks;  // one per mode

@@ -478,12 +478,11 @@ UnitDisplacementDifference unit_displacement_difference(const ResponseContext& x
 std::vector<std::string> mode_names(const ModesOutcome& m) {
   const int nm = static_cast<int>(m.modes.shapes.cols()), nr = m.modes.rigid_modes;
   std::vector<std::string> names;
-  const nlohmann::json& types =
-      m.summary.contains("mode_types") ? m.summary["mode_types"] : nlohmann::json::array();
+  const std::vector<std::string>& types = m.summary.mode_types;
   for (int j = 0; j < nm; ++j)
     names.push_back(j < nr && nr == 6 ? std::string(kRigidNames[j])
                     : j < static_cast<int>(types.size())
-                        ? types[static_cast<std::size_t>(j)].get<std::string>()
+                        ? types[static_cast<std::size_t>(j)]
                         : m.modes.kind[static_cast<std::size_t>(j)]);
   return names;
 }
@@ -569,25 +568,6 @@ std::vector<OutputPointRecord> output_point_records(const ModalRecovery& recover
   return points;
 }
 
-// The transfer's summary (TransferSetup::summary) as its record.
-ResponseTransferRecord transfer_record(const nlohmann::json& s) {
-  ResponseTransferRecord t;
-  t.structural_source_nodes = s.at("structural_source_nodes").get<long long>();
-  t.wetted_structural_elements = s.at("wetted_structural_elements").get<long long>();
-  t.fluid_panels = s.at("fluid_panels").get<long long>();
-  t.mode_smoothing_element_size_m = s.at("mode_smoothing_element_size_m").get<double>();
-  t.rigid_mode_normal_error_of_the_transfer =
-      s.at("rigid_mode_normal_error_of_the_transfer").get<std::vector<double>>();
-  t.rigid_modes_on_the_panels = s.at("rigid_modes_on_the_panels").get<std::string>();
-  t.max_fluid_point_distance_m = s.at("max_fluid_point_distance_m").get<double>();
-  t.pressure_smoothing_element_size_m = s.at("pressure_smoothing_element_size_m").get<double>();
-  t.pressure_method = s.at("pressure_method").get<std::string>();
-  t.lambda = s.at("lambda").get<double>();
-  t.seconds_modes = s.at("seconds").at("modes").get<double>();
-  t.seconds_pressure_setup = s.at("seconds").at("pressure_setup").get<double>();
-  return t;
-}
-
 // The summary's description of the case, the meshes and the transfer.
 void describe_case(const ResponseContext& x, ResponseSummary& s) {
   s.periods = static_cast<int>(x.c.periods.size());
@@ -596,7 +576,7 @@ void describe_case(const ResponseContext& x, ResponseSummary& s) {
   s.panels = x.np;
   s.lid_panels = x.solver.lid_panel_count();
   s.symmetry = x.solver.symmetry_description();
-  s.transfer = transfer_record(x.setup.summary);
+  s.transfer = x.setup.summary;
   s.output_points = output_point_records(x.recovery);
 }
 

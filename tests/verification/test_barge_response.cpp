@@ -65,8 +65,7 @@ TEST(BargeResponse, EveryPeriodSolvedAndThePathsAgree) {
   EXPECT_LT(d.added_mass_over_diagonal, 0.01);
   // The mode transfer carries the rigid modes exactly (linear fields on plane patches); the
   // pipeline then uses their exact values.
-  for (double e : r.response.summary.transfer.rigid_mode_normal_error_of_the_transfer)
-    EXPECT_LT(e, 1e-6);
+  for (double e : r.response.summary.transfer.rigid_mode_normal_error) EXPECT_LT(e, 1e-6);
 }
 
 // Recovery at the seed's output points and the wet natural frequencies (fluid-path A(omega)).
@@ -94,7 +93,7 @@ TEST(BargeResponse, OutputPointsAndWetFrequencies) {
 // Head seas on a barge symmetric about y = 0: no sway, roll, yaw, twist or horizontal bending.
 TEST(BargeResponse, HeadSeasExciteOnlyTheSymmetricModes) {
   const BargeRun& r = barge_run();
-  const auto& types = r.modes.summary["mode_types"];
+  const nlohmann::json types = r.modes.summary.mode_types;
   for (const auto& f : r.response.frequencies) {
     ASSERT_TRUE(f.solved);
     for (const auto* p : {&f.fluid, &f.structure}) {

@@ -118,13 +118,13 @@ void expect_coefficients_within_two_percent(const std::string& name) {
 double transferred_mode_difference(const std::string& name, bool mixed_precision_lu = true) {
   const flexwave::ResponseOutcome e = rigid_outcome(name, false, mixed_precision_lu);
   const flexwave::ResponseOutcome t = rigid_outcome(name, true, mixed_precision_lu);
-  EXPECT_EQ(t.summary.transfer.rigid_modes_on_the_panels, "transferred");
+  EXPECT_TRUE(t.summary.transfer.rigid_modes_transferred);
   // psi . n of the transferred modes on the panels: the translations (constants) reproduced to
   // round-off, the rotations within 1 % (per unit displacement at the half-extent).
-  const std::vector<double>& err = t.summary.transfer.rigid_mode_normal_error_of_the_transfer;
-  EXPECT_EQ(err.size(), 6u);
-  for (std::size_t j = 0; j < err.size(); ++j)
-    EXPECT_LT(err[j], j < 3 ? 1e-6 : 1e-2) << name << " mode " << j + 1;
+  const Eigen::VectorXd& err = t.summary.transfer.rigid_mode_normal_error;
+  EXPECT_EQ(err.size(), 6);
+  for (Eigen::Index j = 0; j < err.size(); ++j)
+    EXPECT_LT(err(j), j < 3 ? 1e-6 : 1e-2) << name << " mode " << j + 1;
   EXPECT_EQ(e.frequencies.size(), t.frequencies.size());
   const auto& f0 = e.frequencies.front().fluid.response;
   const int nm = static_cast<int>(f0.rows()), nh = static_cast<int>(f0.cols());
