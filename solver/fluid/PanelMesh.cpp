@@ -76,80 +76,80 @@ std::vector<int> merge_coincident_nodes(const Eigen::MatrixX3d& nodes, double to
   return canon;
 }
 
-}  // namespace
-
-
-PanelMesh make_panel_mesh(const SurfaceMesh& wetted, const std::string& source_name) {
-  PanelMesh mesh;
-  mesh.surface = wetted;
-  mesh.source_name = source_name;
-  const int n_nodes = wetted.node_count(), n_el = wetted.element_count();
-  if (n_el == 0)
-    throw InputError(source_name, "the wetted surface has no panels",
-                     "give the mesh of the wetted surface (z <= 0)");
-  const Eigen::Vector3d lo = wetted.nodes.colwise().minCoeff().transpose();
-  const Eigen::Vector3d hi = wetted.nodes.colwise().maxCoeff().transpose();
-  mesh.body_size = (hi - lo).maxCoeff();
-  const double size = mesh.body_size;
-  const double z_tol = 1e-6 * size, same_tol = 1e-9 * size;
-
-  mesh.panels.reserve(n_el);
-  for (int e = 0; e < n_el; ++e) {
-    const MeshElement& el = wetted.elements[e];
-    const int nv = el.node_count();
-    for (int k = 0; k < nv; ++k)
-      if (el.nodes[k] < 0 || el.nodes[k] >= n_nodes)
-        throw InputError(label(wetted, source_name, e),
-                         "corner " + std::to_string(k + 1) + " refers to node " +
-                             std::to_string(el.nodes[k]) + ", outside the " +
-                             std::to_string(n_nodes) + " nodes",
-                         "fix the panel's node numbers");
-    Eigen::Matrix<double, Eigen::Dynamic, 3> v(nv, 3);
-    for (int k = 0; k < nv; ++k) v.row(k) = wetted.nodes.row(el.nodes[k]);
-    for (int a = 0; a < nv; ++a)
-      for (int b = a + 1; b < nv; ++b)
-        if (el.nodes[a] == el.nodes[b] || (v.row(a) - v.row(b)).norm() <= same_tol)
-          throw InputError(label(wetted, source_name, e),
-                           "degenerate panel: corners " + std::to_string(a + 1) + " and " +
-                               std::to_string(b + 1) + " are the same point " +
-                               point_string(v.row(a).transpose()),
-                           "remove the panel, or make it a triangle with three distinct corners");
-    for (int k = 0; k < nv; ++k)
-      if (v(k, 2) > z_tol)
-        throw InputError(label(wetted, source_name, e),
-                         "the panel is above the still-water plane: corner " +
-                             std::to_string(k + 1) + " at " + point_string(v.row(k).transpose()) +
-                             " has z > 0",
-                         "give the wetted surface only (cut the mesh at z = 0, z up, origin on "
-                         "the still-water plane)");
-    PanelGeometry p;
-    try {
-      p = make_panel(v);
-    } catch (const InputError&) {
-      throw InputError(label(wetted, source_name, e), "degenerate panel: zero area",
-                       "remove the panel or fix its corners");
-    }
-    if (p.area <= 1e-12 * size * size)
+// The corners of panel e of the wetted surface, checked: node numbers in range, distinct
+// corners (more than same_tol apart), none above z = z_tol.
+Eigen::Matrix<double, Eigen::Dynamic, 3> panel_corners(const SurfaceMesh& wetted,
+                                                       const std::string& source_name, int e,
+                                                       double same_tol, double z_tol) {
+  const MeshElement& el = wetted.elements[e];
+  const int nv = el.node_count(), n_nodes = wetted.node_count();
+  for (int k = 0; k < nv; ++k)
+    if (el.nodes[k] < 0 || el.nodes[k] >= n_nodes)
       throw InputError(label(wetted, source_name, e),
-                       "degenerate panel: zero area (" + std::to_string(p.area) + " m^2)",
-                       "remove the panel or fix its corners");
-    if (p.warp > kMaxPanelWarp * p.diameter) {
-      std::ostringstream s;
-      s << "strongly warped quadrilateral: its corners are " << p.warp << " m from its mean plane, "
-        << p.warp / p.diameter << " of its diameter (limit " << kMaxPanelWarp << ")";
-      throw InputError(label(wetted, source_name, e), s.str(),
-                       "split the panel into two triangles or refine the mesh");
-    }
-    mesh.panels.push_back(p);
-  }
+                       "corner " + std::to_string(k + 1) + " refers to node " +
+                           std::to_string(el.nodes[k]) + ", outside the " +
+                           std::to_string(n_nodes) + " nodes",
+                       "fix the panel's node numbers");
+  Eigen::Matrix<double, Eigen::Dynamic, 3> v(nv, 3);
+  for (int k = 0; k < nv; ++k) v.row(k) = wetted.nodes.row(el.nodes[k]);
+  for (int a = 0; a < nv; ++a)
+    for (int b = a + 1; b < nv; ++b)
+      if (el.nodes[a] == el.nodes[b] || (v.row(a) - v.row(b)).norm() <= same_tol)
+        throw InputError(label(wetted, source_name, e),
+                         "degenerate panel: corners " + std::to_string(a + 1) + " and " +
+                             std::to_string(b + 1) + " are the same point " +
+                             point_string(v.row(a).transpose()),
+                         "remove the panel, or make it a triangle with three distinct corners");
+  for (int k = 0; k < nv; ++k)
+    if (v(k, 2) > z_tol)
+      throw InputError(label(wetted, source_name, e),
+                       "the panel is above the still-water plane: corner " + std::to_string(k + 1) +
+                           " at " + point_string(v.row(k).transpose()) + " has z > 0",
+                       "give the wetted surface only (cut the mesh at z = 0, z up, origin on "
+                       "the still-water plane)");
+  return v;
+}
 
-  // Edge topology on merged nodes: key (min, max) -> uses (panel, forward = min -> max).
+// The geometry of panel e of the wetted surface (of body size `size`), checked: valid corners
+// (panel_corners), nonzero area, warp within kMaxPanelWarp of the diameter.
+PanelGeometry checked_panel(const SurfaceMesh& wetted, const std::string& source_name, int e,
+                            double size) {
+  const Eigen::Matrix<double, Eigen::Dynamic, 3> v =
+      panel_corners(wetted, source_name, e, 1e-9 * size, 1e-6 * size);
+  PanelGeometry p;
+  try {
+    p = make_panel(v);
+  } catch (const InputError&) {
+    throw InputError(label(wetted, source_name, e), "degenerate panel: zero area",
+                     "remove the panel or fix its corners");
+  }
+  if (p.area <= 1e-12 * size * size)
+    throw InputError(label(wetted, source_name, e),
+                     "degenerate panel: zero area (" + std::to_string(p.area) + " m^2)",
+                     "remove the panel or fix its corners");
+  if (p.warp > kMaxPanelWarp * p.diameter) {
+    std::ostringstream s;
+    s << "strongly warped quadrilateral: its corners are " << p.warp << " m from its mean plane, "
+      << p.warp / p.diameter << " of its diameter (limit " << kMaxPanelWarp << ")";
+    throw InputError(label(wetted, source_name, e), s.str(),
+                     "split the panel into two triangles or refine the mesh");
+  }
+  return p;
+}
+
+// One use of an edge by a panel: the edge from corner k to corner k + 1, forward when it runs
+// from the smaller to the larger merged node index.
+struct EdgeUse {
+  int panel, k;
+  bool forward;
+};
+
+// The edges of the wetted surface on merged nodes (within same_tol), each as the list of its
+// uses, in a deterministic order: by the first use's panel and corner.
+std::vector<std::vector<EdgeUse>> panel_edges(const SurfaceMesh& wetted, double same_tol) {
   const std::vector<int> canon = merge_coincident_nodes(wetted.nodes, same_tol);
-  struct Use {
-    int panel, k;  // edge from corner k to corner k + 1
-    bool forward;
-  };
-  std::unordered_map<std::uint64_t, std::vector<Use>> edges;
+  const int n_el = wetted.element_count();
+  std::unordered_map<std::uint64_t, std::vector<EdgeUse>> edges;  // key (min, max)
   edges.reserve(static_cast<std::size_t>(4 * n_el));
   for (int e = 0; e < n_el; ++e) {
     const MeshElement& el = wetted.elements[e];
@@ -161,26 +161,36 @@ PanelMesh make_panel_mesh(const SurfaceMesh& wetted, const std::string& source_n
       edges[key].push_back({e, k, a < b});
     }
   }
-  // Deterministic order of the messages and of the waterline list: by the first panel's index.
-  std::vector<const std::vector<Use>*> lists;
+  std::vector<std::vector<EdgeUse>> lists;
   lists.reserve(edges.size());
-  for (const auto& kv : edges) lists.push_back(&kv.second);
-  std::sort(lists.begin(), lists.end(), [](const auto* a, const auto* b) {
-    return std::make_pair((*a)[0].panel, (*a)[0].k) < std::make_pair((*b)[0].panel, (*b)[0].k);
+  for (auto& kv : edges) lists.push_back(std::move(kv.second));
+  std::sort(lists.begin(), lists.end(), [](const auto& a, const auto& b) {
+    return std::make_pair(a[0].panel, a[0].k) < std::make_pair(b[0].panel, b[0].k);
   });
-  for (const auto* uses : lists) {
-    const Use& u0 = (*uses)[0];
+  return lists;
+}
+
+// Checks the edge topology (each edge used by at most two panels, in opposite directions; an
+// edge of one panel only lies on z = 0, within z_tol) and returns the waterline: the edges of
+// one panel, in the order of `edges`.
+std::vector<PanelMesh::WaterlineEdge> check_edges(const SurfaceMesh& wetted,
+                                                  const std::string& source_name,
+                                                  const std::vector<std::vector<EdgeUse>>& edges,
+                                                  double z_tol) {
+  std::vector<PanelMesh::WaterlineEdge> waterline;
+  for (const std::vector<EdgeUse>& uses : edges) {
+    const EdgeUse& u0 = uses[0];
     const MeshElement& el0 = wetted.elements[u0.panel];
     const int na = el0.nodes[u0.k], nb = el0.nodes[(u0.k + 1) % el0.node_count()];
     const std::string edge_str = "the edge from " + point_string(wetted.nodes.row(na)) + " to " +
                                  point_string(wetted.nodes.row(nb));
-    if (uses->size() > 2)
+    if (uses.size() > 2)
       throw InputError(label(wetted, source_name, u0.panel),
-                       edge_str + " is shared by " + std::to_string(uses->size()) +
+                       edge_str + " is shared by " + std::to_string(uses.size()) +
                            " panels (non-manifold surface)",
                        "give a single closed wetted surface; remove internal or duplicate panels");
-    if (uses->size() == 2) {
-      const Use& u1 = (*uses)[1];
+    if (uses.size() == 2) {
+      const EdgeUse& u1 = uses[1];
       if (u0.forward == u1.forward)
         throw InputError(label(wetted, source_name, u1.panel),
                          "inconsistent normals: " + edge_str +
@@ -197,8 +207,30 @@ PanelMesh make_panel_mesh(const SurfaceMesh& wetted, const std::string& source_n
                            " belongs to this panel only and is not on z = 0",
                        "close the wetted surface (missing or unconnected panels; merge "
                        "coincident nodes)");
-    mesh.waterline.push_back({na, nb, u0.panel});
+    waterline.push_back({na, nb, u0.panel});
   }
+  return waterline;
+}
+
+}  // namespace
+
+PanelMesh make_panel_mesh(const SurfaceMesh& wetted, const std::string& source_name) {
+  PanelMesh mesh;
+  mesh.surface = wetted;
+  mesh.source_name = source_name;
+  const int n_el = wetted.element_count();
+  if (n_el == 0)
+    throw InputError(source_name, "the wetted surface has no panels",
+                     "give the mesh of the wetted surface (z <= 0)");
+  const Eigen::Vector3d lo = wetted.nodes.colwise().minCoeff().transpose();
+  const Eigen::Vector3d hi = wetted.nodes.colwise().maxCoeff().transpose();
+  mesh.body_size = (hi - lo).maxCoeff();
+  const double size = mesh.body_size;
+  const double z_tol = 1e-6 * size, same_tol = 1e-9 * size;
+
+  mesh.panels.reserve(n_el);
+  for (int e = 0; e < n_el; ++e) mesh.panels.push_back(checked_panel(wetted, source_name, e, size));
+  mesh.waterline = check_edges(wetted, source_name, panel_edges(wetted, same_tol), z_tol);
 
   // Enclosed volume by the divergence theorem, V = int z n_z dS over the wetted surface closed
   // by the waterplane (z = 0 there): V = sum z_c n_z A, exact for flat panels.
