@@ -477,42 +477,27 @@ namespace {
 // scalar kernel (outside this multiversioned function, which does not throw).
 constexpr int kLanes = 8;
 
-FLEXWAVE_MULTIVERSION int wave_green_lanes(const double* xin, const double* yin, int len,
-                                           std::complex<double>* f, std::complex<double>* f_x,
-                                           const Tables& tab) {
-  alignas(64) double x[kLanes], y[kLanes], ey[kLanes], u[kLanes], w[kLanes];
-  alignas(64) double j0[kLanes], j1[kLanes], y0[kLanes], y1[kLanes], re_f[kLanes], re_fx[kLanes];
-  alignas(64) double tb[kBesselDegree][kLanes], tu[kDegree][kLanes], tw[kDegree][kLanes];
-  alignas(64) int bessel_index[kLanes], square[kLanes];
-  alignas(64) bool table[kLanes], standing[kLanes];
-  for (int l = 0; l < kLanes; ++l) {  // pad with the first point
-    x[l] = xin[l < len ? l : 0];
-    y[l] = yin[l < len ? l : 0];
-  }
-  for (int l = 0; l < kLanes; ++l) ey[l] = std::exp(y[l]);
-  // 1. Square and local coordinates; a point outside the squares gets square 0, u = w = 0.
-  for (int l = 0; l < kLanes; ++l) {
-    const double a = -y[l];
-    const double m = std::max(x[l], a);
-    const bool in = x[l] >= 0.0 && y[l] <= 0.0 && m >= kSeriesLimit && m < kFarField;
-    table[l] = in;
-    const double mm = in ? m : 1.0;
-    const int k = static_cast<int>((std::bit_cast<std::uint64_t>(mm) >> 52) & 0x7ff) - 1023;
-    const double inv_h = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + 1 - k) << 52);
-    const double sx = in ? x[l] * inv_h : 0.5, sa = in ? a * inv_h : 0.5;
-    const int ix = static_cast<int>(sx), ia = static_cast<int>(sa);
-    const int slot = kSquareSlot[ia * 4 + ix];
-    square[l] = in ? (k - kRingLow) * kSquaresPerRing + slot : 0;
-    standing[l] = in && ix >= kFarWaveMinX * inv_h;
-    u[l] = 2.0 * (sx - ix) - 1.0;
-    w[l] = 2.0 * (sa - ia) - 1.0;
-    const double xb = in ? x[l] : 1.0;  // Bessel interval of width 2
-    const int kb = static_cast<int>(0.5 * xb);
-    bessel_index[l] = kb;
-    tb[0][l] = 1.0;
-    tb[1][l] = xb - (2.0 * kb + 1.0);
-  }
-  // 2. Chebyshev bases.
+// One value per lane, and a Chebyshev basis of N terms per lane.
+using LaneDoubles = double[kLanes];
+using LaneInts = int[kLanes];
+using LaneFlags = bool[kLanes];
+template <int N>
+using LaneBasis = double[N][kLanes];
+
+// The helpers of wave_green_lanes are inlined into each of its clones (and so compiled for the
+// clone's instruction set). Steps 1 and 3 stay in wave_green_lanes itself: as helpers, together
+// they change GCC 12's vectorisation (and FMA contraction) of the AVX-512 clone.
+#if defined(__GNUC__)
+#define FLEXWAVE_LANE_INLINE [[gnu::always_inline]] inline
+#else
+#define FLEXWAVE_LANE_INLINE inline
+#endif
+
+// Step 2: the Chebyshev bases of the Bessel interval (tb, from its first two terms) and of the
+// square (tu at u, tw at w).
+FLEXWAVE_LANE_INLINE void chebyshev_lanes(const LaneDoubles& u, const LaneDoubles& w,
+                                          LaneBasis<kBesselDegree>& tb, LaneBasis<kDegree>& tu,
+                                          LaneBasis<kDegree>& tw) {
   for (int i = 2; i < kBesselDegree; ++i)
     for (int l = 0; l < kLanes; ++l) tb[i][l] = 2.0 * tb[1][l] * tb[i - 1][l] - tb[i - 2][l];
   for (int l = 0; l < kLanes; ++l) {
@@ -526,24 +511,14 @@ FLEXWAVE_MULTIVERSION int wave_green_lanes(const double* xin, const double* yin,
       tu[i][l] = 2.0 * u[l] * tu[i - 1][l] - tu[i - 2][l];
       tw[i][l] = 2.0 * w[l] * tw[i - 1][l] - tw[i - 2][l];
     }
-  // 3. J0, J1, Y0, Y1 (Y0 = Y1 = 0 below X = 8: zero coefficients there).
-  for (int l = 0; l < kLanes; ++l) {
-    j0[l] = 0.0;
-    j1[l] = 0.0;
-    y0[l] = 0.0;
-    y1[l] = 0.0;
-  }
-  for (int i = 0; i < kBesselDegree; ++i)
-    for (int l = 0; l < kLanes; ++l) {
-      const BesselInterval& b = tab.bessel[static_cast<std::size_t>(bessel_index[l])];
-      const double t = tb[i][l];
-      j0[l] += b.j0[i] * t;
-      j1[l] += b.j1[i] * t;
-      y0[l] += b.y0[i] * t;
-      y1[l] += b.y1[i] * t;
-    }
-  // 4. The square's interpolant, point by point: for q < 8 one 8-wide vector per coefficient
-  // row (GCC vector extension; split into narrower vectors in the baseline clone).
+}
+
+// Step 4: each point's square interpolant Re F (re_f) and Re F_X (re_fx), point by point on
+// contiguous coefficient rows as in the scalar kernel: for q < 8 one 8-wide vector per
+// coefficient row (GCC vector extension; split into narrower vectors in the baseline clone).
+FLEXWAVE_LANE_INLINE void square_lanes(const Tables& tab, const LaneInts& square,
+                                       const LaneBasis<kDegree>& tu, const LaneBasis<kDegree>& tw,
+                                       LaneDoubles& re_f, LaneDoubles& re_fx) {
   for (int l = 0; l < kLanes; ++l) {
     const Square& sq = tab.squares[static_cast<std::size_t>(square[l])];
 #if defined(__GNUC__)
@@ -594,7 +569,15 @@ FLEXWAVE_MULTIVERSION int wave_green_lanes(const double* xin, const double* yin,
     re_f[l] = sf0 + sf1;
     re_fx[l] = sx0 + sx1;
   }
-  // 5. Squares with X >= 8 tabulate Re F + 2 pi e^Y Y0(X).
+}
+
+// Step 5: squares with X >= 8 (standing) tabulate Re F + 2 pi e^Y Y0(X); then F, F_X of the
+// first len points. Returns the mask of the points outside the squares (not table).
+FLEXWAVE_LANE_INLINE int finish_lanes(int len, std::complex<double>* f, std::complex<double>* f_x,
+                                      const LaneDoubles& ey, const LaneFlags& standing,
+                                      const LaneFlags& table, const LaneDoubles& y0,
+                                      const LaneDoubles& y1, LaneDoubles& re_f, LaneDoubles& re_fx,
+                                      LaneDoubles& j0, LaneDoubles& j1) {
   for (int l = 0; l < kLanes; ++l) {
     const double e = kTwoPi * ey[l];
     if (standing[l]) {
@@ -611,6 +594,63 @@ FLEXWAVE_MULTIVERSION int wave_green_lanes(const double* xin, const double* yin,
     outside |= table[l] ? 0 : 1 << l;
   }
   return outside;
+}
+
+// Eight points of the batched form (see above kLanes); steps 1 and 3 here, 2, 4, 5 above.
+FLEXWAVE_MULTIVERSION int wave_green_lanes(const double* xin, const double* yin, int len,
+                                           std::complex<double>* f, std::complex<double>* f_x,
+                                           const Tables& tab) {
+  alignas(64) double x[kLanes], y[kLanes], ey[kLanes], u[kLanes], w[kLanes];
+  alignas(64) double j0[kLanes], j1[kLanes], y0[kLanes], y1[kLanes], re_f[kLanes], re_fx[kLanes];
+  alignas(64) double tb[kBesselDegree][kLanes], tu[kDegree][kLanes], tw[kDegree][kLanes];
+  alignas(64) int bessel_index[kLanes], square[kLanes];
+  alignas(64) bool table[kLanes], standing[kLanes];
+  for (int l = 0; l < kLanes; ++l) {  // pad with the first point
+    x[l] = xin[l < len ? l : 0];
+    y[l] = yin[l < len ? l : 0];
+  }
+  for (int l = 0; l < kLanes; ++l) ey[l] = std::exp(y[l]);
+  // 1. Square and local coordinates; a point outside the squares gets square 0, u = w = 0.
+  for (int l = 0; l < kLanes; ++l) {
+    const double a = -y[l];
+    const double m = std::max(x[l], a);
+    const bool in = x[l] >= 0.0 && y[l] <= 0.0 && m >= kSeriesLimit && m < kFarField;
+    table[l] = in;
+    const double mm = in ? m : 1.0;
+    const int k = static_cast<int>((std::bit_cast<std::uint64_t>(mm) >> 52) & 0x7ff) - 1023;
+    const double inv_h = std::bit_cast<double>(static_cast<std::uint64_t>(1023 + 1 - k) << 52);
+    const double sx = in ? x[l] * inv_h : 0.5, sa = in ? a * inv_h : 0.5;
+    const int ix = static_cast<int>(sx), ia = static_cast<int>(sa);
+    const int slot = kSquareSlot[ia * 4 + ix];
+    square[l] = in ? (k - kRingLow) * kSquaresPerRing + slot : 0;
+    standing[l] = in && ix >= kFarWaveMinX * inv_h;
+    u[l] = 2.0 * (sx - ix) - 1.0;
+    w[l] = 2.0 * (sa - ia) - 1.0;
+    const double xb = in ? x[l] : 1.0;  // Bessel interval of width 2
+    const int kb = static_cast<int>(0.5 * xb);
+    bessel_index[l] = kb;
+    tb[0][l] = 1.0;
+    tb[1][l] = xb - (2.0 * kb + 1.0);
+  }
+  chebyshev_lanes(u, w, tb, tu, tw);  // 2.
+  // 3. J0, J1, Y0, Y1 (Y0 = Y1 = 0 below X = 8: zero coefficients there).
+  for (int l = 0; l < kLanes; ++l) {
+    j0[l] = 0.0;
+    j1[l] = 0.0;
+    y0[l] = 0.0;
+    y1[l] = 0.0;
+  }
+  for (int i = 0; i < kBesselDegree; ++i)
+    for (int l = 0; l < kLanes; ++l) {
+      const BesselInterval& b = tab.bessel[static_cast<std::size_t>(bessel_index[l])];
+      const double t = tb[i][l];
+      j0[l] += b.j0[i] * t;
+      j1[l] += b.j1[i] * t;
+      y0[l] += b.y0[i] * t;
+      y1[l] += b.y1[i] * t;
+    }
+  square_lanes(tab, square, tu, tw, re_f, re_fx);  // 4.
+  return finish_lanes(len, f, f_x, ey, standing, table, y0, y1, re_f, re_fx, j0, j1);
 }
 
 }  // namespace
