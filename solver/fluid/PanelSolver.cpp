@@ -30,6 +30,19 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 // Character chi_c(e) = (-1)^popcount(c & e) of symmetry class c at group element e.
 double chi(int c, int e) { return (std::popcount(static_cast<unsigned>(c & e)) & 1) ? -1.0 : 1.0; }
 
+// Throws InputError for a frequency omega (rad/s) that is not positive and finite, or mode
+// normal velocities with other than n (panels) rows.
+void check_frequency_and_modes(double omega, const Eigen::MatrixXd& mode_normals, int n) {
+  if (!(omega > 0.0) || !std::isfinite(omega))
+    throw InputError("fluid solver",
+                     "frequency " + std::to_string(omega) + " rad/s is not positive",
+                     "give periods > 0");
+  if (mode_normals.rows() != n)
+    throw InputError("fluid solver", "mode normal velocities have " +
+                                         std::to_string(mode_normals.rows()) + " rows for " +
+                                         std::to_string(n) + " panels");
+}
+
 // Gauss-Legendre 2-point nodes on [0, 1].
 constexpr double kG2[2] = {0.5 - 0.28867513459481287, 0.5 + 0.28867513459481287};
 
@@ -222,6 +235,21 @@ void PanelSolver::wave_part(const Eigen::Vector3d& x, int j, const FrequencyGree
                             far ? q.far_weights : q.near_weights, p.normal, sw, dw);
 }
 
+// The work space of one thread of assemble_without_symmetry: the frequency's constants (whether
+// the Green function has a wave part, the wavenumber k, the free-surface parameter nu) and the
+// shared one-point pairs of a row, waiting for their wave part in one batched call (horizontal
+// distance h, source depth zeta; the results value, radial, dz, dzeta).
+struct PanelSolver::RowWork {
+  bool waves;
+  double k, nu;
+  static constexpr int kSize = 256;
+  std::vector<int> j = std::vector<int>(kSize);
+  Eigen::ArrayXd h = Eigen::ArrayXd(kSize), zeta = Eigen::ArrayXd(kSize);
+  Eigen::ArrayXcd value = Eigen::ArrayXcd(kSize), radial = Eigen::ArrayXcd(kSize),
+                  dz = Eigen::ArrayXcd(kSize), dzeta = Eigen::ArrayXcd(kSize);
+  int count = 0;
+};
+
 // No symmetry (reps = all panels in order): A^T and S V in one pass. A pair whose wave part takes
 // the one-point rule both ways is evaluated once for (i, j) and (j, i): by reciprocity
 // G_w(x_j, c_i) = G_w(x_i, c_j), and the source-point gradient of the one is the field-point
@@ -230,93 +258,108 @@ void PanelSolver::wave_part(const Eigen::Vector3d& x, int j, const FrequencyGree
 void PanelSolver::assemble_without_symmetry(const FrequencyGreenFunction& green,
                                             const Eigen::MatrixXcd& vt, Eigen::MatrixXcd& at,
                                             Eigen::MatrixXcd& rhs) const {
-  const int n = mesh_.panel_count(), nt = n + n_lid_;
+  const int nt = mesh_.panel_count() + n_lid_;
   const int nrhs = static_cast<int>(vt.rows());
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < nt; ++c) at.col(c).setZero();
   const int n_threads = omp_get_max_threads();
   std::vector<Eigen::MatrixXcd> acc(static_cast<std::size_t>(n_threads));
-  const bool waves = green.has_wave_part();
-  const double k = green.wavenumber(), nu = green.free_surface_parameter();
-  const auto one_point = [&](double dist, const PanelGeometry& p) {
-    return waves && dist > options_.far_factor * p.diameter &&
-           k * p.diameter <= options_.one_point_max_kd;
-  };
-  // Entry of A and S for collocation i, panel j, from the wave part's sw, dw.
-  const auto entries = [&](int i, int j, cd sw, cd dw, cd& a_ij, cd& s_ij) {
-    if (j < n) {
-      s_ij = rankine_source_(i, j) + sw;
-      a_ij = rankine_dipole_(i, j) + dw;
-    } else {
-      s_ij = 0.0;
-      a_ij = options_.lid_coupling * nu * (rankine_source_(i, j) + sw);
-    }
-    if (j == i) a_ij += i < n ? -2.0 * kPi : options_.lid_self;
-  };
 #pragma omp parallel
   {
     Eigen::MatrixXcd& sv = acc[static_cast<std::size_t>(omp_get_thread_num())];
     sv = Eigen::MatrixXcd::Zero(nrhs, nt);
-    // The shared one-point pairs of a row, evaluated in batches (horizontal distance, depth).
-    constexpr int kBatch = 256;
-    std::vector<int> batch_j(kBatch);
-    Eigen::ArrayXd bh(kBatch), bzeta(kBatch);
-    Eigen::ArrayXcd bvalue(kBatch), bradial(kBatch), bdz(kBatch), bdzeta(kBatch);
+    RowWork work{green.has_wave_part(), green.wavenumber(), green.free_surface_parameter()};
 #pragma omp for schedule(dynamic, 8)
-    for (int i = 0; i < nt; ++i) {
-      const PanelGeometry& pi = all_panels_[static_cast<std::size_t>(i)];
-      const Eigen::Vector3d& x = pi.centroid;
-      cd* col_i = at.col(i).data();
-      int nb = 0;
-      const auto flush = [&] {
-        if (nb == 0) return;
-        green.wave_part(x.z(), bh.head(nb), bzeta.head(nb), bvalue.head(nb), bradial.head(nb),
-                        bdz.head(nb), bdzeta.head(nb));
-        for (int b = 0; b < nb; ++b) {
-          const int j = batch_j[static_cast<std::size_t>(b)];
-          const PanelGeometry& p = all_panels_[static_cast<std::size_t>(j)];
-          // grad_x G_w = (radial dx, radial dy, dG/dz), grad_xi G_w = (-radial dx, -radial dy,
-          // dG/dzeta) at (x_i, c_j); reciprocity swaps them for (x_j, c_i).
-          const cd value = bvalue(b), radial = bradial(b);
-          const double dx = x.x() - p.centroid.x(), dy = x.y() - p.centroid.y();
-          const cd gx = radial * dx, gy = radial * dy;
-          const cd dn_ij = -gx * p.normal.x() - gy * p.normal.y() + bdzeta(b) * p.normal.z();
-          const cd dn_ji = gx * pi.normal.x() + gy * pi.normal.y() + bdz(b) * pi.normal.z();
-          cd a_ij, s_ij, a_ji, s_ji;
-          entries(i, j, p.area * value, p.area * dn_ij, a_ij, s_ij);
-          entries(j, i, pi.area * value, pi.area * dn_ji, a_ji, s_ji);
-          col_i[j] += a_ij;
-          at(i, j) += a_ji;
-          if (j < n) sv.col(i) += s_ij * vt.col(j);
-          if (i < n) sv.col(j) += s_ji * vt.col(i);
-        }
-        nb = 0;
-      };
-      for (int j = 0; j < nt; ++j) {
-        const PanelGeometry& p = all_panels_[static_cast<std::size_t>(j)];
-        const double dist = (x - p.centroid).norm();
-        if (one_point(dist, p) && one_point(dist, pi)) {
-          if (j < i) continue;  // done with row j
-          const double dx = x.x() - p.centroid.x(), dy = x.y() - p.centroid.y();
-          const double h = std::sqrt(dx * dx + dy * dy);
-          batch_j[static_cast<std::size_t>(nb)] = j;
-          bh(nb) = h;
-          bzeta(nb) = p.centroid.z();
-          if (++nb == kBatch) flush();
-          continue;
-        }
-        cd sw, dw;
-        wave_part(x, j, green, sw, dw);
-        cd a_ij, s_ij;
-        entries(i, j, sw, dw, a_ij, s_ij);
-        col_i[j] += a_ij;
-        if (j < n) sv.col(i) += s_ij * vt.col(j);
-      }
-      flush();
-    }
+    for (int i = 0; i < nt; ++i) assemble_row(green, i, vt, at, sv, work);
   }
   rhs = acc[0];
   for (int t = 1; t < n_threads; ++t) rhs += acc[static_cast<std::size_t>(t)];
+}
+
+// Row i of A^T and S V (no symmetry): the pairs (i, j >= i) that take the one-point rule both
+// ways go through `batch` (and also give (j, i)); the others are evaluated here.
+void PanelSolver::assemble_row(const FrequencyGreenFunction& green, int i,
+                               const Eigen::MatrixXcd& vt, Eigen::MatrixXcd& at,
+                               Eigen::MatrixXcd& sv, RowWork& work) const {
+  const int n = mesh_.panel_count(), nt = n + n_lid_;
+  const PanelGeometry& pi = all_panels_[static_cast<std::size_t>(i)];
+  const Eigen::Vector3d& x = pi.centroid;
+  cd* col_i = at.col(i).data();
+  work.count = 0;
+  for (int j = 0; j < nt; ++j) {
+    const PanelGeometry& p = all_panels_[static_cast<std::size_t>(j)];
+    const double dist = (x - p.centroid).norm();
+    if (one_point(work, dist, p) && one_point(work, dist, pi)) {
+      if (j < i) continue;  // done with row j
+      const double dx = x.x() - p.centroid.x(), dy = x.y() - p.centroid.y();
+      const double h = std::sqrt(dx * dx + dy * dy);
+      work.j[static_cast<std::size_t>(work.count)] = j;
+      work.h(work.count) = h;
+      work.zeta(work.count) = p.centroid.z();
+      if (++work.count == RowWork::kSize) flush_pairs(green, i, vt, at, sv, work);
+      continue;
+    }
+    cd sw, dw;
+    wave_part(x, j, green, sw, dw);
+    cd a_ij, s_ij;
+    entries(work, i, j, sw, dw, a_ij, s_ij);
+    col_i[j] += a_ij;
+    if (j < n) sv.col(i) += s_ij * vt.col(j);
+  }
+  flush_pairs(green, i, vt, at, sv, work);
+}
+
+// Whether the pair at distance dist takes the one-point rule of the wave part on panel p.
+inline bool PanelSolver::one_point(const RowWork& work, double dist, const PanelGeometry& p) const {
+  return work.waves && dist > options_.far_factor * p.diameter &&
+         work.k * p.diameter <= options_.one_point_max_kd;
+}
+
+// Entry of A (a_ij) and S (s_ij) for collocation i, panel j, from the wave part's sw, dw.
+inline void PanelSolver::entries(const RowWork& work, int i, int j, cd sw, cd dw, cd& a_ij,
+                                 cd& s_ij) const {
+  const int n = mesh_.panel_count();
+  if (j < n) {
+    s_ij = rankine_source_(i, j) + sw;
+    a_ij = rankine_dipole_(i, j) + dw;
+  } else {
+    s_ij = 0.0;
+    a_ij = options_.lid_coupling * work.nu * (rankine_source_(i, j) + sw);
+  }
+  if (j == i) a_ij += i < n ? -2.0 * kPi : options_.lid_self;
+}
+
+// The batched one-point pairs (i, j) of row i: their wave part in one call, then the entries
+// (i, j) and, by reciprocity, (j, i) of A^T and S V. Empties the batch.
+void PanelSolver::flush_pairs(const FrequencyGreenFunction& green, int i,
+                              const Eigen::MatrixXcd& vt, Eigen::MatrixXcd& at,
+                              Eigen::MatrixXcd& sv, RowWork& work) const {
+  const int nb = work.count, n = mesh_.panel_count();
+  if (nb == 0) return;
+  const PanelGeometry& pi = all_panels_[static_cast<std::size_t>(i)];
+  const Eigen::Vector3d& x = pi.centroid;
+  cd* col_i = at.col(i).data();
+  green.wave_part(x.z(), work.h.head(nb), work.zeta.head(nb), work.value.head(nb),
+                  work.radial.head(nb), work.dz.head(nb), work.dzeta.head(nb));
+  for (int b = 0; b < nb; ++b) {
+    const int j = work.j[static_cast<std::size_t>(b)];
+    const PanelGeometry& p = all_panels_[static_cast<std::size_t>(j)];
+    // grad_x G_w = (radial dx, radial dy, dG/dz), grad_xi G_w = (-radial dx, -radial dy,
+    // dG/dzeta) at (x_i, c_j); reciprocity swaps them for (x_j, c_i).
+    const cd value = work.value(b), radial = work.radial(b);
+    const double dx = x.x() - p.centroid.x(), dy = x.y() - p.centroid.y();
+    const cd gx = radial * dx, gy = radial * dy;
+    const cd dn_ij = -gx * p.normal.x() - gy * p.normal.y() + work.dzeta(b) * p.normal.z();
+    const cd dn_ji = gx * pi.normal.x() + gy * pi.normal.y() + work.dz(b) * pi.normal.z();
+    cd a_ij, s_ij, a_ji, s_ji;
+    entries(work, i, j, p.area * value, p.area * dn_ij, a_ij, s_ij);
+    entries(work, j, i, pi.area * value, pi.area * dn_ji, a_ji, s_ji);
+    col_i[j] += a_ij;
+    at(i, j) += a_ji;
+    if (j < n) sv.col(i) += s_ij * vt.col(j);
+    if (i < n) sv.col(j) += s_ji * vt.col(i);
+  }
+  work.count = 0;
 }
 
 // phi_I and dphi_I/dn of every heading at the body centroids (FrequencyResult's incident fields).
@@ -377,44 +420,11 @@ void PanelSolver::assemble_with_symmetry(const FrequencyGreenFunction& green,
   }
 }
 
-FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_normals,
-                                   const std::vector<double>& headings) const {
-  if (!(omega > 0.0) || !std::isfinite(omega))
-    throw InputError("fluid solver",
-                     "frequency " + std::to_string(omega) + " rad/s is not positive",
-                     "give periods > 0");
-  const int n = mesh_.panel_count();
-  if (mode_normals.rows() != n)
-    throw InputError("fluid solver", "mode normal velocities have " +
-                                         std::to_string(mode_normals.rows()) + " rows for " +
-                                         std::to_string(n) + " panels");
-  FrequencyResult r;
-  r.omega = omega;
-  const double g = options_.gravity, rho = options_.water_density;
-  r.green = options_.green_function->at_frequency(omega, g);
-  const FrequencyGreenFunction& green = *r.green;
-  r.k = green.wavenumber();
-  if (n_lid_ > 0 && !std::isfinite(green.free_surface_parameter()))
-    throw InputError("fluid solver",
-                     "the interior lid needs a finite free-surface condition, which the " +
-                         options_.green_function->name() + " Green function does not have",
-                     "solve without a lid (this Green function has no irregular frequencies)");
-
-  // Right-hand sides first: radiation (V = psi . n) and diffraction (V = -dphi_I/dn), split into
-  // the symmetry classes, V_c(r) = (1/|G|) sum_e chi_c(e) V(image(r, e)), so that the assembly
-  // can accumulate S_c V_c row by row without storing S.
-  const int nt = n + n_lid_, nr = static_cast<int>(reps_.size()), nbr = n_body_reps_;
-  const int ng = group_size_;
-  const int nm = static_cast<int>(mode_normals.cols()), nh = static_cast<int>(headings.size());
-  const int nrhs = nm + nh;
-  Eigen::MatrixXcd v(n, nrhs);
-  v.leftCols(nm) = mode_normals.cast<cd>();
-  incident_waves(green, headings, r);
-  v.rightCols(nh) = -r.incident_normal_derivative;
-  const Eigen::MatrixXcd& dphi_i = r.incident_normal_derivative;
-  const cd i1(0.0, 1.0);
-  // Rows of the class right-hand sides, transposed (nrhs x reps) so that a row is contiguous.
-  std::vector<Eigen::MatrixXcd> vc(static_cast<std::size_t>(ng)), rhs(static_cast<std::size_t>(ng));
+// The right-hand sides split into the symmetry classes, V_c(r) = (1/|G|) sum_e chi_c(e)
+// V(image(r, e)), transposed (nrhs x body representatives) so that a row is contiguous.
+std::vector<Eigen::MatrixXcd> PanelSolver::class_right_hand_sides(const Eigen::MatrixXcd& v) const {
+  const int ng = group_size_, nbr = n_body_reps_, nrhs = static_cast<int>(v.cols());
+  std::vector<Eigen::MatrixXcd> vc(static_cast<std::size_t>(ng));
   for (int c = 0; c < ng; ++c) {
     Eigen::MatrixXcd& w = vc[static_cast<std::size_t>(c)];
     w = Eigen::MatrixXcd::Zero(nrhs, nbr);
@@ -422,16 +432,23 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
       for (int e = 0; e < ng; ++e)
         w.col(rb) +=
             (chi(c, e) / ng) * v.row(image_[static_cast<std::size_t>(rb * ng + e)]).transpose();
-    rhs[static_cast<std::size_t>(c)].resize(nrhs, nr);
   }
+  return vc;
+}
 
-  // Influence matrices: Rankine parts plus the wave part by quadrature. With a lid (extended
-  // equation): unknowns (phi_body, phi_lid); body rows  (D_bb - 2 pi I) phi_b + c nu S_bl phi_l =
-  // S_bb V, lid rows  D_lb phi_b + (lid_self I + c nu S_ll) phi_l = S_lb V, using dG/dzeta = nu G
-  // on zeta = 0. One system per symmetry class c: A_c(r, r') = sum_e chi_c(e) A(r, image(r', e)),
-  // stored transposed (row r of A_c is column r of the stored matrix: contiguous writes, zeroed
-  // and first touched by the thread that fills it); (S_c V_c)(r) accumulated on the fly.
-  auto t0 = std::chrono::steady_clock::now();
+// Influence matrices: Rankine parts plus the wave part by quadrature. With a lid (extended
+// equation): unknowns (phi_body, phi_lid); body rows  (D_bb - 2 pi I) phi_b + c nu S_bl phi_l =
+// S_bb V, lid rows  D_lb phi_b + (lid_self I + c nu S_ll) phi_l = S_lb V, using dG/dzeta = nu G
+// on zeta = 0. One system per symmetry class c: A_c(r, r') = sum_e chi_c(e) A(r, image(r', e)),
+// returned transposed (row r of A_c is column r of the stored matrix: contiguous writes, zeroed
+// and first touched by the thread that fills it); (S_c V_c)^T into rhs[c], accumulated on the fly.
+std::vector<Eigen::MatrixXcd> PanelSolver::assemble(const FrequencyGreenFunction& green,
+                                                    const std::vector<Eigen::MatrixXcd>& vc,
+                                                    std::vector<Eigen::MatrixXcd>& rhs) const {
+  const int ng = group_size_, nr = static_cast<int>(reps_.size());
+  const int nrhs = static_cast<int>(vc[0].rows());
+  rhs.assign(static_cast<std::size_t>(ng), Eigen::MatrixXcd());
+  for (Eigen::MatrixXcd& m : rhs) m.resize(nrhs, nr);
   std::vector<Eigen::MatrixXcd> at(static_cast<std::size_t>(ng));
   for (int c = 0; c < ng; ++c) {
     Eigen::MatrixXcd& m = at[static_cast<std::size_t>(c)];
@@ -442,22 +459,16 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
     assemble_without_symmetry(green, vc[0], at[0], rhs[0]);
   else
     assemble_with_symmetry(green, vc, at, rhs);
-  r.seconds_assembly = seconds_since(t0);
+  return at;
+}
 
-  t0 = std::chrono::steady_clock::now();
-  std::vector<ComplexLu> lu;
-  lu.reserve(static_cast<std::size_t>(ng));
-  r.reciprocal_condition = 1.0;
-  for (int c = 0; c < ng; ++c) {
-    lu.emplace_back(
-        std::move(at[static_cast<std::size_t>(c)]), true,
-        options_.mixed_precision_lu ? LuPrecision::mixed : LuPrecision::double_precision);
-    r.reciprocal_condition = std::min(r.reciprocal_condition, lu.back().reciprocal_condition());
-  }
-  r.seconds_factorisation = seconds_since(t0);
-
-  // Solve each class and put the classes back together.
-  t0 = std::chrono::steady_clock::now();
+// Solves each class system for its right-hand sides rhs[c] and puts the classes back together
+// into r's potentials (nm radiation columns, then the diffraction ones); the LU statistics into r.
+void PanelSolver::solve_classes(std::vector<ComplexLu>& lu,
+                                const std::vector<Eigen::MatrixXcd>& rhs, int nm,
+                                FrequencyResult& r) const {
+  const int n = mesh_.panel_count(), nt = n + n_lid_, nr = static_cast<int>(reps_.size());
+  const int ng = group_size_, nrhs = static_cast<int>(rhs[0].rows()), nh = nrhs - nm;
   Eigen::MatrixXcd phi = Eigen::MatrixXcd::Zero(nt, nrhs);
   for (int c = 0; c < ng; ++c) {
     Eigen::MatrixXcd pc = rhs[static_cast<std::size_t>(c)].transpose();
@@ -474,8 +485,15 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
   r.scattered_potential = phi.topRightCorner(n, nh);
   r.lid_radiation_potential = phi.bottomLeftCorner(n_lid_, nm);
   r.lid_scattered_potential = phi.bottomRightCorner(n_lid_, nh);
+}
 
-  // Integrals over the panels (one-point rule, consistent with the constant panels).
+// Integrals over the panels (one-point rule, consistent with the constant panels): added mass,
+// damping and the excitation forces (pressure, Froude-Krylov, Haskind) into r.
+void PanelSolver::panel_integrals(double omega, const Eigen::MatrixXd& mode_normals,
+                                  FrequencyResult& r) const {
+  const double rho = options_.water_density;
+  const cd i1(0.0, 1.0);
+  const Eigen::MatrixXcd& dphi_i = r.incident_normal_derivative;
   const Eigen::VectorXd area = mesh_.areas();
   const Eigen::MatrixXd wn = area.asDiagonal() * mode_normals;  // A_k (psi_i . n)_k
   const Eigen::MatrixXcd f = -rho * (wn.transpose().cast<cd>() * r.radiation_potential);
@@ -489,6 +507,52 @@ FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_nor
   r.excitation_haskind = -i1 * omega * rho *
                          (wn.transpose().cast<cd>() * r.incident_potential -
                           r.radiation_potential.transpose() * (area.asDiagonal() * dphi_i));
+}
+
+FrequencyResult PanelSolver::solve(double omega, const Eigen::MatrixXd& mode_normals,
+                                   const std::vector<double>& headings) const {
+  check_frequency_and_modes(omega, mode_normals, mesh_.panel_count());
+  const int n = mesh_.panel_count();
+  FrequencyResult r;
+  r.omega = omega;
+  r.green = options_.green_function->at_frequency(omega, options_.gravity);
+  const FrequencyGreenFunction& green = *r.green;
+  r.k = green.wavenumber();
+  if (n_lid_ > 0 && !std::isfinite(green.free_surface_parameter()))
+    throw InputError("fluid solver",
+                     "the interior lid needs a finite free-surface condition, which the " +
+                         options_.green_function->name() + " Green function does not have",
+                     "solve without a lid (this Green function has no irregular frequencies)");
+
+  // Right-hand sides first: radiation (V = psi . n) and diffraction (V = -dphi_I/dn), split into
+  // the symmetry classes so that the assembly can accumulate S_c V_c row by row without storing S.
+  const int nm = static_cast<int>(mode_normals.cols()), nh = static_cast<int>(headings.size());
+  Eigen::MatrixXcd v(n, nm + nh);
+  v.leftCols(nm) = mode_normals.cast<cd>();
+  incident_waves(green, headings, r);
+  v.rightCols(nh) = -r.incident_normal_derivative;
+  const std::vector<Eigen::MatrixXcd> vc = class_right_hand_sides(v);
+
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<Eigen::MatrixXcd> rhs;
+  std::vector<Eigen::MatrixXcd> at = assemble(green, vc, rhs);
+  r.seconds_assembly = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<ComplexLu> lu;
+  lu.reserve(at.size());
+  r.reciprocal_condition = 1.0;
+  for (Eigen::MatrixXcd& m : at) {
+    lu.emplace_back(
+        std::move(m), true,
+        options_.mixed_precision_lu ? LuPrecision::mixed : LuPrecision::double_precision);
+    r.reciprocal_condition = std::min(r.reciprocal_condition, lu.back().reciprocal_condition());
+  }
+  r.seconds_factorisation = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  solve_classes(lu, rhs, nm, r);
+  panel_integrals(omega, mode_normals, r);
   r.seconds_solution = seconds_since(t0);
   return r;
 }

@@ -1,5 +1,5 @@
-// Linear potential flow around a floating body (docs/ARCHITECTURE.md step 3): constant-strength flat
-// panels, the free-surface Green function G = 1/r + sum_m s_m / r_m + G_w of
+// Linear potential flow around a floating body (docs/ARCHITECTURE.md step 3): constant-strength
+// flat panels, the free-surface Green function G = 1/r + sum_m s_m / r_m + G_w of
 // PanelOptions::green_function (GreenFunction.hpp; deep water by default), and the potential
 // (Green's second identity) formulation, collocated at the panel centroids:
 //
@@ -32,6 +32,8 @@
 #include "solver/fluid/PanelMesh.hpp"
 
 namespace flexwave {
+
+class ComplexLu;
 
 struct PanelOptions {
   double water_density = 1025.0;  // kg/m^3
@@ -155,6 +157,16 @@ class PanelSolver {
   // (nrhs x nt) from vt = V^T (nrhs x n).
   void assemble_without_symmetry(const FrequencyGreenFunction& green, const Eigen::MatrixXcd& vt,
                                  Eigen::MatrixXcd& at, Eigen::MatrixXcd& rhs) const;
+  // Its pieces: one row i, with the calling thread's work space and S V sum sv; the one-point
+  // test; the entries of A and S from the wave part; the evaluation of the batched pairs.
+  struct RowWork;
+  void assemble_row(const FrequencyGreenFunction& green, int i, const Eigen::MatrixXcd& vt,
+                    Eigen::MatrixXcd& at, Eigen::MatrixXcd& sv, RowWork& work) const;
+  bool one_point(const RowWork& work, double dist, const PanelGeometry& p) const;
+  void entries(const RowWork& work, int i, int j, std::complex<double> sw, std::complex<double> dw,
+               std::complex<double>& a_ij, std::complex<double>& s_ij) const;
+  void flush_pairs(const FrequencyGreenFunction& green, int i, const Eigen::MatrixXcd& vt,
+                   Eigen::MatrixXcd& at, Eigen::MatrixXcd& sv, RowWork& work) const;
   // phi_I and dphi_I/dn of every heading (rad) at the body centroids into r.
   void incident_waves(const FrequencyGreenFunction& green, const std::vector<double>& headings,
                       FrequencyResult& r) const;
@@ -164,6 +176,19 @@ class PanelSolver {
                               const std::vector<Eigen::MatrixXcd>& vc,
                               std::vector<Eigen::MatrixXcd>& at,
                               std::vector<Eigen::MatrixXcd>& rhs) const;
+  // The right-hand sides v (n x nrhs) split into the symmetry classes (nrhs x body reps each).
+  std::vector<Eigen::MatrixXcd> class_right_hand_sides(const Eigen::MatrixXcd& v) const;
+  // The class systems (transposed, reps x reps) by either assembly above, and (S_c V_c)^T into
+  // rhs[c] (nrhs x reps).
+  std::vector<Eigen::MatrixXcd> assemble(const FrequencyGreenFunction& green,
+                                         const std::vector<Eigen::MatrixXcd>& vc,
+                                         std::vector<Eigen::MatrixXcd>& rhs) const;
+  // Solves the factorised class systems lu for rhs and puts the potentials (nm radiation columns,
+  // then the diffraction ones) and the LU statistics into r.
+  void solve_classes(std::vector<ComplexLu>& lu, const std::vector<Eigen::MatrixXcd>& rhs, int nm,
+                     FrequencyResult& r) const;
+  // Added mass, damping and excitation forces from r's potentials into r.
+  void panel_integrals(double omega, const Eigen::MatrixXd& mode_normals, FrequencyResult& r) const;
   std::vector<int> planes_;  // 0: y = 0, 1: x = 0
   int group_size_ = 1;
   std::vector<int> reps_, rep_of_, elem_of_, image_;  // image_[r * group_size_ + e]
