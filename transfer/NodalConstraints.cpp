@@ -20,11 +20,13 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
-}  // namespace
-
-NodalConstraints::NodalConstraints(int n, const std::vector<LinearRelation>& relations,
-                                   double tolerance) {
-  // Clusters of dofs linked by relations (union-find).
+// The clusters of dofs linked by relations (union-find): for each root dof, the indices of its
+// relations (by their first dof) and its dofs (ascending); empty for the other dofs. Throws
+// InputError for a relation that names a dof outside [0, n).
+struct Clusters {
+  std::vector<std::vector<int>> relations, dofs;
+};
+Clusters relation_clusters(int n, const std::vector<LinearRelation>& relations) {
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
   for (const LinearRelation& r : relations)
@@ -35,73 +37,104 @@ NodalConstraints::NodalConstraints(int n, const std::vector<LinearRelation>& rel
         if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
       }
     }
-  std::vector<std::vector<int>> cluster_relations(static_cast<std::size_t>(n));
+  Clusters cl;
+  cl.relations.resize(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < relations.size(); ++k)
     if (!relations[k].terms.empty())
-      cluster_relations[static_cast<std::size_t>(
-                            find_root(parent, relations[k].terms.front().first))]
+      cl.relations[static_cast<std::size_t>(find_root(parent, relations[k].terms.front().first))]
           .push_back(static_cast<int>(k));
-  std::vector<std::vector<int>> cluster_dofs(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-    cluster_dofs[static_cast<std::size_t>(find_root(parent, i))].push_back(i);
+  cl.dofs.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) cl.dofs[static_cast<std::size_t>(find_root(parent, i))].push_back(i);
+  return cl;
+}
 
+// The coefficients of one cluster's relations rel (rows) over its dofs (columns, in that order),
+// each row scaled to a largest magnitude of 1.
+Eigen::MatrixXd cluster_matrix(const std::vector<LinearRelation>& relations,
+                               const std::vector<int>& rel, const std::vector<int>& dofs) {
+  const int m = static_cast<int>(dofs.size());
+  const int r = static_cast<int>(rel.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(r, m);
+  for (int i = 0; i < r; ++i)
+    for (const auto& [dof, c] :
+         relations[static_cast<std::size_t>(rel[static_cast<std::size_t>(i)])].terms) {
+      const auto it = std::find(dofs.begin(), dofs.end(), dof);
+      a(i, static_cast<int>(it - dofs.begin())) += c;
+    }
+  for (int i = 0; i < r; ++i) {
+    const double s = a.row(i).cwiseAbs().maxCoeff();
+    if (s > 0) a.row(i) /= s;
+  }
+  return a;
+}
+
+// Gauss-Jordan elimination of a in place with partial pivoting, columns in order (pivots above
+// tolerance): returns each column's pivot row, -1 for the free columns.
+std::vector<int> gauss_jordan(Eigen::MatrixXd& a, double tolerance) {
+  const int r = static_cast<int>(a.rows()), m = static_cast<int>(a.cols());
+  std::vector<int> pivot_row_of(static_cast<std::size_t>(m), -1);
+  std::vector<char> used(static_cast<std::size_t>(r), 0);
+  for (int c = 0; c < m; ++c) {
+    int best = -1;
+    double best_v = tolerance;
+    for (int i = 0; i < r; ++i)
+      if (!used[static_cast<std::size_t>(i)] && std::abs(a(i, c)) > best_v) {
+        best_v = std::abs(a(i, c));
+        best = i;
+      }
+    if (best < 0) continue;
+    used[static_cast<std::size_t>(best)] = 1;
+    pivot_row_of[static_cast<std::size_t>(c)] = best;
+    a.row(best) /= a(best, c);
+    for (int i = 0; i < r; ++i)
+      if (i != best && a(i, c) != 0) a.row(i) -= a(i, c) * a.row(best);
+  }
+  return pivot_row_of;
+}
+
+// A constrained dof and its value as a combination of independent dofs (dof, factor).
+using Rule = std::pair<int, std::vector<std::pair<int, double>>>;
+
+// The rules of one cluster (its relations rel over its dofs, in order of preference): the pivot
+// columns of the eliminated system in terms of the free ones.
+void cluster_rules(const std::vector<LinearRelation>& relations, const std::vector<int>& rel,
+                   const std::vector<int>& dofs, double tolerance, std::vector<Rule>& rules) {
+  Eigen::MatrixXd a = cluster_matrix(relations, rel, dofs);
+  const std::vector<int> pivot_row_of = gauss_jordan(a, tolerance);
+  const int m = static_cast<int>(dofs.size());
+  for (int c = 0; c < m; ++c) {
+    const int row = pivot_row_of[static_cast<std::size_t>(c)];
+    if (row < 0) continue;
+    std::vector<std::pair<int, double>> combo;
+    for (int f = 0; f < m; ++f)
+      if (pivot_row_of[static_cast<std::size_t>(f)] < 0 && std::abs(a(row, f)) > 1e-14)
+        combo.emplace_back(dofs[static_cast<std::size_t>(f)], -a(row, f));
+    rules.emplace_back(dofs[static_cast<std::size_t>(c)], std::move(combo));
+  }
+}
+
+}  // namespace
+
+NodalConstraints::NodalConstraints(int n, const std::vector<LinearRelation>& relations,
+                                   double tolerance) {
+  const Clusters clusters = relation_clusters(n, relations);
   std::vector<char> first(static_cast<std::size_t>(n), 0);
   for (const LinearRelation& r : relations)
     if (!r.terms.empty()) first[static_cast<std::size_t>(r.terms.front().first)] = 1;
-  // Each constrained dof: (dof, [(independent dof, factor)]).
-  std::vector<std::pair<int, std::vector<std::pair<int, double>>>> rules;
-  std::vector<char> constrained(static_cast<std::size_t>(n), 0);
+  std::vector<Rule> rules;
   for (int root = 0; root < n; ++root) {
-    const auto& rel = cluster_relations[static_cast<std::size_t>(root)];
+    const auto& rel = clusters.relations[static_cast<std::size_t>(root)];
     if (rel.empty()) continue;
-    std::vector<int> dofs = cluster_dofs[static_cast<std::size_t>(root)];
+    std::vector<int> dofs = clusters.dofs[static_cast<std::size_t>(root)];
     // Prefer constraining the dof a relation names first, then the larger index.
     std::sort(dofs.begin(), dofs.end(), [&](int l, int r) {
       const bool fl = first[static_cast<std::size_t>(l)], fr = first[static_cast<std::size_t>(r)];
       return fl != fr ? fl : l > r;
     });
-    const int m = static_cast<int>(dofs.size());
-    const int r = static_cast<int>(rel.size());
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(r, m);
-    for (int i = 0; i < r; ++i)
-      for (const auto& [dof, c] :
-           relations[static_cast<std::size_t>(rel[static_cast<std::size_t>(i)])].terms) {
-        const auto it = std::find(dofs.begin(), dofs.end(), dof);
-        a(i, static_cast<int>(it - dofs.begin())) += c;
-      }
-    for (int i = 0; i < r; ++i) {
-      const double s = a.row(i).cwiseAbs().maxCoeff();
-      if (s > 0) a.row(i) /= s;
-    }
-    // Gauss-Jordan elimination with partial pivoting, columns in order of preference.
-    std::vector<int> pivot_row_of(static_cast<std::size_t>(m), -1);
-    std::vector<char> used(static_cast<std::size_t>(r), 0);
-    for (int c = 0; c < m; ++c) {
-      int best = -1;
-      double best_v = tolerance;
-      for (int i = 0; i < r; ++i)
-        if (!used[static_cast<std::size_t>(i)] && std::abs(a(i, c)) > best_v) {
-          best_v = std::abs(a(i, c));
-          best = i;
-        }
-      if (best < 0) continue;
-      used[static_cast<std::size_t>(best)] = 1;
-      pivot_row_of[static_cast<std::size_t>(c)] = best;
-      a.row(best) /= a(best, c);
-      for (int i = 0; i < r; ++i)
-        if (i != best && a(i, c) != 0) a.row(i) -= a(i, c) * a.row(best);
-    }
-    for (int c = 0; c < m; ++c) {
-      const int row = pivot_row_of[static_cast<std::size_t>(c)];
-      if (row < 0) continue;
-      std::vector<std::pair<int, double>> combo;
-      for (int f = 0; f < m; ++f)
-        if (pivot_row_of[static_cast<std::size_t>(f)] < 0 && std::abs(a(row, f)) > 1e-14)
-          combo.emplace_back(dofs[static_cast<std::size_t>(f)], -a(row, f));
-      constrained[static_cast<std::size_t>(dofs[static_cast<std::size_t>(c)])] = 1;
-      rules.emplace_back(dofs[static_cast<std::size_t>(c)], std::move(combo));
-    }
+    cluster_rules(relations, rel, dofs, tolerance, rules);
   }
+  std::vector<char> constrained(static_cast<std::size_t>(n), 0);
+  for (const Rule& rule : rules) constrained[static_cast<std::size_t>(rule.first)] = 1;
 
   independent_index_.assign(static_cast<std::size_t>(n), -1);
   int k = 0;

@@ -42,6 +42,66 @@ Eigen::SparseMatrix<double> evaluation_matrix(const SmoothingMesh& mesh,
   return e;
 }
 
+namespace {
+
+// Throws InputError naming the first macroelement of the mesh that no data point touches.
+void check_every_element_has_data(const SmoothingMesh& mesh, const ParametricPoints& data) {
+  std::vector<int> touched(static_cast<std::size_t>(mesh.element_count()), 0);
+  for (int q = 0; q < data.size(); ++q)
+    for (int e : mesh.elements_touching(data.patch[static_cast<std::size_t>(q)],
+                                        data.uv[static_cast<std::size_t>(q)]))
+      ++touched[static_cast<std::size_t>(e)];
+  for (int e = 0; e < mesh.element_count(); ++e)
+    if (touched[static_cast<std::size_t>(e)] == 0)
+      throw InputError(mesh.element_label(e), "has no data point and beta = 0",
+                       "use a coarser smoothing mesh or a small curvature penalty beta > 0");
+}
+
+// The penalty stiffness (dofs x dofs): alpha times the gradient penalty plus beta times the
+// curvature penalty of every triangle, weighted per options.weights.
+Eigen::SparseMatrix<double> penalty_matrix(const SmoothingMesh& mesh,
+                                           const SmoothingOptions& options) {
+  const double omega = mesh.total_area();
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<std::size_t>(mesh.element_count()) * 4 * 81);
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const double oe = mesh.element_area(e);
+    const double ca = options.weights == PenaltyWeights::area_fraction ? oe / omega : 1.0;
+    const double cb = options.weights == PenaltyWeights::area_fraction ? oe * oe / omega : oe;
+    for (int tri = 0; tri < 4; ++tri) {
+      const SmoothingTriangle st = mesh.triangle(e, tri);
+      SmoothingTriangle::Matrix k = options.alpha * ca * st.gradient_penalty();
+      if (options.beta > 0) k += options.beta * cb * st.curvature_penalty();
+      const auto tn = mesh.triangle_nodes(e, tri);
+      for (int a = 0; a < 9; ++a)
+        for (int b = 0; b < 9; ++b)
+          t.emplace_back(3 * tn[static_cast<std::size_t>(a / 3)] + a % 3,
+                         3 * tn[static_cast<std::size_t>(b / 3)] + b % 3, k(a, b));
+    }
+  }
+  Eigen::SparseMatrix<double> k(mesh.dof_count(), mesh.dof_count());
+  k.setFromTriplets(t.begin(), t.end());
+  return k;
+}
+
+// Throws InputError where the reciprocal condition estimate rcond of the factorised system shows
+// that the data do not determine the smoothed field.
+void check_conditioning(double rcond) {
+  if (!(rcond < 1e-12)) return;
+  std::ostringstream what;
+  what << "the data points do not determine the smoothed field on this smoothing mesh "
+          "(reciprocal condition estimate "
+       << rcond
+       << "): with beta = 0 the gradient penalty leaves the C1 quadratic splines of the "
+          "cross-diagonal mesh free, and data only at the macroelements' nodes (a 1-to-1 mesh) "
+          "do not fix them";
+  throw InputError("smoothing", what.str(),
+                   "use a small curvature penalty beta > 0 (1e-8 for displacements) or a "
+                   "coarser smoothing mesh");
+}
+
+}  // namespace
+
 SmoothingSystem::SmoothingSystem(SmoothingMesh mesh, const ParametricPoints& data,
                                  const SmoothingOptions& options,
                                  const Eigen::SparseMatrix<double>& extra)
@@ -53,39 +113,10 @@ SmoothingSystem::SmoothingSystem(SmoothingMesh mesh, const ParametricPoints& dat
   if (nd == 0) throw InputError("smoothing", "there are no data points", "give the data to smooth");
   if (extra.size() != 0 && (extra.rows() != n || extra.cols() != n))
     throw InputError("smoothing", "the extra stiffness has the wrong size");
-  if (options.beta == 0 && extra.nonZeros() == 0) {
-    std::vector<int> touched(static_cast<std::size_t>(mesh_.element_count()), 0);
-    for (int q = 0; q < nd; ++q)
-      for (int e : mesh_.elements_touching(data.patch[static_cast<std::size_t>(q)],
-                                           data.uv[static_cast<std::size_t>(q)]))
-        ++touched[static_cast<std::size_t>(e)];
-    for (int e = 0; e < mesh_.element_count(); ++e)
-      if (touched[static_cast<std::size_t>(e)] == 0)
-        throw InputError(mesh_.element_label(e), "has no data point and beta = 0",
-                         "use a coarser smoothing mesh or a small curvature penalty beta > 0");
-  }
+  if (options.beta == 0 && extra.nonZeros() == 0) check_every_element_has_data(mesh_, data);
   s_ = evaluation_matrix(mesh_, data);
 
-  const double omega = mesh_.total_area();
-  std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<std::size_t>(mesh_.element_count()) * 4 * 81);
-  for (int e = 0; e < mesh_.element_count(); ++e) {
-    const double oe = mesh_.element_area(e);
-    const double ca = options.weights == PenaltyWeights::area_fraction ? oe / omega : 1.0;
-    const double cb = options.weights == PenaltyWeights::area_fraction ? oe * oe / omega : oe;
-    for (int tri = 0; tri < 4; ++tri) {
-      const SmoothingTriangle st = mesh_.triangle(e, tri);
-      SmoothingTriangle::Matrix k = options.alpha * ca * st.gradient_penalty();
-      if (options.beta > 0) k += options.beta * cb * st.curvature_penalty();
-      const auto tn = mesh_.triangle_nodes(e, tri);
-      for (int a = 0; a < 9; ++a)
-        for (int b = 0; b < 9; ++b)
-          t.emplace_back(3 * tn[static_cast<std::size_t>(a / 3)] + a % 3,
-                         3 * tn[static_cast<std::size_t>(b / 3)] + b % 3, k(a, b));
-    }
-  }
-  Eigen::SparseMatrix<double> k(n, n);
-  k.setFromTriplets(t.begin(), t.end());
+  Eigen::SparseMatrix<double> k = penalty_matrix(mesh_, options);
   k += (1.0 / nd) * Eigen::SparseMatrix<double>(s_.transpose() * s_);
   if (extra.nonZeros() > 0) k += extra;
 
@@ -102,18 +133,7 @@ SmoothingSystem::SmoothingSystem(SmoothingMesh mesh, const ParametricPoints& dat
   }
 
   summary_.rcond = factor_->rcond();
-  if (summary_.rcond < 1e-12) {
-    std::ostringstream what;
-    what << "the data points do not determine the smoothed field on this smoothing mesh "
-            "(reciprocal condition estimate "
-         << summary_.rcond
-         << "): with beta = 0 the gradient penalty leaves the C1 quadratic splines of the "
-            "cross-diagonal mesh free, and data only at the macroelements' nodes (a 1-to-1 mesh) "
-            "do not fix them";
-    throw InputError("smoothing", what.str(),
-                     "use a small curvature penalty beta > 0 (1e-8 for displacements) or a "
-                     "coarser smoothing mesh");
-  }
+  check_conditioning(summary_.rcond);
   summary_.data_points = nd;
   summary_.elements = mesh_.element_count();
   summary_.dofs = n;
