@@ -52,6 +52,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/Error.hpp"
+
 namespace flexwave {
 namespace {
 
@@ -376,10 +378,10 @@ inline Bessel bessel(double x, const Tables& tab) {
 // GCC 12 compiles calls from this file through the target_clones dispatcher as not throwing
 // (an exception raised inside a clone then terminates the program), so these callers check first.
 inline void check_point(double x, double y) {
-  if (!(x >= 0.0) || !(y <= 0.0) || (x == 0.0 && y == 0.0) || std::isinf(x) || std::isinf(y)) {
-    throw std::domain_error(
-        "wave_green_nondimensional: need finite X >= 0, Y <= 0, not X = Y = 0 (log singularity)");
-  }
+  FLEXWAVE_CHECK(
+      x >= 0.0 && y <= 0.0 && !(x == 0.0 && y == 0.0) && !std::isinf(x) && !std::isinf(y),
+      "wave_green_nondimensional: need finite X >= 0, Y <= 0, not X = Y = 0 (log "
+      "singularity)");
 }
 
 // With GCC on x86-64 the kernel is compiled for AVX-512, AVX2+FMA and baseline x86-64 and the
@@ -659,8 +661,8 @@ void wave_green_nondimensional(const Eigen::Ref<const Eigen::ArrayXd>& x,
                                const Eigen::Ref<const Eigen::ArrayXd>& y,
                                Eigen::Ref<Eigen::ArrayXcd> f, Eigen::Ref<Eigen::ArrayXcd> f_x) {
   const Eigen::Index n = x.size();
-  if (y.size() != n || f.size() != n || f_x.size() != n)
-    throw std::invalid_argument("wave_green_nondimensional: x, y, f, f_x differ in size");
+  FLEXWAVE_CHECK(y.size() == n && f.size() == n && f_x.size() == n,
+                 "wave_green_nondimensional: x, y, f, f_x differ in size");
   for (Eigen::Index i = 0; i < n; ++i) check_point(x(i), y(i));
   const Tables& tab = tables();
   for (Eigen::Index s = 0; s < n; s += kLanes) {
@@ -677,7 +679,7 @@ void wave_green_nondimensional(const Eigen::Ref<const Eigen::ArrayXd>& x,
 }
 
 GreenValue wave_green(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double k) {
-  if (!(k > 0.0)) throw std::domain_error("wave_green: wavenumber must be positive");
+  FLEXWAVE_CHECK(k > 0.0, "wave_green: wavenumber must be positive");
   const double dx = p.x() - q.x(), dy = p.y() - q.y();
   const double horizontal = std::sqrt(dx * dx + dy * dy);
   check_point(k * horizontal, k * (p.z() + q.z()));

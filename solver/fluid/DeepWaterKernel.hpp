@@ -28,7 +28,7 @@ struct WaveGreenTerms {
   std::complex<double> f, f_x, f_y;
 };
 
-// Throws std::domain_error for X < 0, Y > 0, NaN, and at the singular point X = Y = 0 (where
+// Throws InternalError for X < 0, Y > 0, NaN, and at the singular point X = Y = 0 (where
 // F ~ -2 log sqrt(X^2 + Y^2)). Any other point of the closed quarter plane is valid, including
 // X = 0 (then f_x = 0) and Y = 0.
 WaveGreenTerms wave_green_nondimensional(double x, double y);
@@ -37,7 +37,7 @@ WaveGreenTerms wave_green_nondimensional(double x, double y);
 // eight points at a time through the tables (the steps that do not depend on the table square
 // run across the points, so the compiler vectorises them), the other regions by the function
 // above. Results agree with it to rounding (about 1e-15 relative); F_Y = F + 2 / sqrt(X^2 + Y^2).
-// f and f_x must have the size of x (std::invalid_argument otherwise). Throws as the function
+// f and f_x must have the size of x (InternalError otherwise). Throws as the function
 // above for any invalid point.
 void wave_green_nondimensional(const Eigen::Ref<const Eigen::ArrayXd>& x,
                                const Eigen::Ref<const Eigen::ArrayXd>& y,
@@ -45,7 +45,7 @@ void wave_green_nondimensional(const Eigen::Ref<const Eigen::ArrayXd>& x,
 
 // Dimensional wave part at field point p from source point q (both z <= 0, metres), wavenumber
 // k = omega^2 / g > 0 (1/m): value (1/m) and gradient with respect to the FIELD point p (1/m^2).
-// Throws std::domain_error for k <= 0, a point above the free surface, or p = q' on z = 0.
+// Throws InternalError for k <= 0, a point above the free surface, or p = q' on z = 0.
 struct GreenValue {
   std::complex<double> value;
   Eigen::Vector3cd gradient;

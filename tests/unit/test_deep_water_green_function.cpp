@@ -110,7 +110,7 @@ TEST(DeepWaterGreenFunction, WavePartFormsAgreeWithTheKernelAndAreReciprocal) {
   EXPECT_THROW(green->wave_part(x.z(), r, zeta, short_array, radial, dz, dzeta),
                flexwave::InternalError);
   EXPECT_THROW(green->wave_part(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0)),
-               std::domain_error);
+               flexwave::InternalError);
 }
 
 TEST(DeepWaterGreenFunction, PanelIntegralsAreTheWeightedSums) {

@@ -18,6 +18,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/Error.hpp"
 #include "solver/fluid/DeepWaterKernel.hpp"
 #include "support/GreenReference.hpp"
 #include "support/TestSupport.hpp"
@@ -207,12 +208,12 @@ TEST(GreenFunction, ContinuousAcrossRegionBoundariesAndRejectsBadInput) {
     EXPECT_LE(std::hypot(std::abs(a.f_x - b.f_x), std::abs(a.f_y - b.f_y)),
               1e-7 * std::hypot(std::abs(a.f_x), std::abs(a.f_y)));
   }
-  EXPECT_THROW(wave_green_nondimensional(0.0, 0.0), std::domain_error);
-  EXPECT_THROW(wave_green_nondimensional(-1.0, -1.0), std::domain_error);
-  EXPECT_THROW(wave_green_nondimensional(1.0, 0.5), std::domain_error);
-  EXPECT_THROW(wave_green_nondimensional(std::nan(""), -1.0), std::domain_error);
+  EXPECT_THROW(wave_green_nondimensional(0.0, 0.0), flexwave::InternalError);
+  EXPECT_THROW(wave_green_nondimensional(-1.0, -1.0), flexwave::InternalError);
+  EXPECT_THROW(wave_green_nondimensional(1.0, 0.5), flexwave::InternalError);
+  EXPECT_THROW(wave_green_nondimensional(std::nan(""), -1.0), flexwave::InternalError);
   EXPECT_THROW(wave_green(Eigen::Vector3d(1, 0, -1), Eigen::Vector3d(0, 0, -1), 0.0),
-               std::domain_error);
+               flexwave::InternalError);
   // A field point at X = 0 below the source: finite value, zero horizontal gradient.
   const auto g = wave_green(Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(0, 0, -2), 1.0);
   EXPECT_TRUE(std::isfinite(g.value.real()));
@@ -265,12 +266,14 @@ TEST(GreenFunction, BatchedFormMatchesScalarKernel) {
   bad_x.setConstant(1.0);
   bad_y.setConstant(-1.0);
   bad_y(5) = 0.5;  // above the free surface, in a lane that would otherwise take the tables
-  EXPECT_THROW(wave_green_nondimensional(bad_x, bad_y, f.head(9), f_x.head(9)), std::domain_error);
+  EXPECT_THROW(wave_green_nondimensional(bad_x, bad_y, f.head(9), f_x.head(9)),
+               flexwave::InternalError);
   bad_y(5) = -1.0;
   bad_x(8) = -0.5;
-  EXPECT_THROW(wave_green_nondimensional(bad_x, bad_y, f.head(9), f_x.head(9)), std::domain_error);
+  EXPECT_THROW(wave_green_nondimensional(bad_x, bad_y, f.head(9), f_x.head(9)),
+               flexwave::InternalError);
   EXPECT_THROW(wave_green_nondimensional(bad_x, bad_y, f.head(8), f_x.head(9)),
-               std::invalid_argument);
+               flexwave::InternalError);
 }
 
 }  // namespace
