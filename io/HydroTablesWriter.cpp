@@ -89,12 +89,6 @@ CsvTable matrix_table(const Eigen::MatrixXd& m, std::string (*unit)(int, int)) {
   return t;
 }
 
-nlohmann::json json_array(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
-
 // summary.json's "checks": the worst Haskind difference (overall and per period), the asymmetry.
 nlohmann::json checks_json(const HydroSummaryRecord& s) {
   nlohmann::json c;

@@ -1,16 +1,10 @@
 #include "io/HydrostaticsWriter.hpp"
 
+#include "io/JsonWriter.hpp"
 #include "io/TableWriter.hpp"
 
 namespace flexwave {
 namespace {
-
-// A vector as a JSON array of numbers.
-nlohmann::json json_array(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
 
 // (i, j, value) rows of a matrix, indices from 1.
 CsvTable matrix_table(const Eigen::MatrixXd& m) {

@@ -17,4 +17,10 @@ nlohmann::json read_json_or_empty(const std::filesystem::path& path) {
   return j.is_discarded() || !j.is_object() ? nlohmann::json::object() : j;
 }
 
+nlohmann::json json_array(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
 }  // namespace flexwave

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "io/JsonWriter.hpp"
 #include "io/TableWriter.hpp"
 #include "io/VtuWriter.hpp"
 
@@ -9,13 +10,6 @@ namespace flexwave {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// A vector as a JSON array of numbers.
-nlohmann::json json_array(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
 
 // A 3 x 3 matrix as a JSON array of rows.
 nlohmann::json json_matrix3(const Eigen::Matrix3d& m) {

@@ -2,18 +2,12 @@
 
 #include <cstdio>
 
+#include "io/JsonWriter.hpp"
 #include "io/TableWriter.hpp"
 #include "io/VtuWriter.hpp"
 
 namespace flexwave {
 namespace {
-
-// A vector as a JSON array of numbers.
-nlohmann::json json_array(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
 
 // The field name of column fld of the generalized forces: radiation_<mode>, diffraction_<heading>.
 std::string field_name(const TransferComparisonRecord& r, int fld) {

@@ -13,18 +13,19 @@
 
 #include "cli/commands/CheckCommand.hpp"
 #include "cli/commands/CompareCommand.hpp"
+#include "cli/commands/HydroCommand.hpp"
+#include "cli/commands/HydrostaticsCommand.hpp"
 #include "cli/commands/RenderCommand.hpp"
+#include "cli/commands/RunCommand.hpp"
+#include "cli/commands/TransferCommand.hpp"
 #include "core/Error.hpp"
 #include "core/NearestName.hpp"
 #include "core/Version.hpp"
 #include "io/CaseReader.hpp"
 #include "io/CaseSchema.hpp"
 #include "pipeline/DefaultCase.hpp"
-#include "pipeline/HydroStage.hpp"
-#include "pipeline/HydrostaticsStage.hpp"
 #include "pipeline/Pipeline.hpp"
 #include "pipeline/SizeEstimate.hpp"
-#include "pipeline/TransferStage.hpp"
 
 namespace {
 

@@ -1,9 +1,7 @@
-// Small formatting helpers the pipeline stages share for their log lines and summary.json.
+// Small formatting helpers the pipeline stages share for their log lines.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <string>
 
 namespace flexwave::detail {
@@ -13,13 +11,6 @@ inline std::string fmt(const char* format, double value) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, format, value);
   return buffer;
-}
-
-// A vector as a JSON array of numbers.
-inline nlohmann::json json_array(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
 }
 
 }  // namespace flexwave::detail

@@ -107,10 +107,6 @@ struct HydroStageOptions {
 HydroOutcome run_hydro_stage(const CaseSpec& c, const std::filesystem::path& out_dir, Log& log,
                              const HydroStageOptions& opt = {});
 
-// The `flexwave hydro` command: the stage, case_used.toml, and a short printed summary. Returns
-// the exit code (0 ok, 1 the weight/buoyancy check failed or a period failed).
-int run_hydro(const CaseSpec& c, const RunOptions& opt);
-
 // The stage's computation alone: meshes, mass, restoring, every period through the frequency
 // scheduler, the checks. Writes nothing.
 HydroOutcome compute_hydro(const CaseSpec& c, Log& log, const HydroStageOptions& opt = {});

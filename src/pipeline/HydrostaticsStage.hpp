@@ -50,8 +50,7 @@ HydrostaticsTablesRecord hydrostatics_tables_record(const ModesOutcome& modes,
 HydrostaticsOutcome run_hydrostatics_stage(const CaseSpec& c, const ModesOutcome& modes,
                                            const std::filesystem::path& out_dir, Log& log);
 
-// The `flexwave hydrostatics` command: stage 1, this stage, case_used.toml, summary.json and a
-// short printed summary. Returns the exit code (0 ok, 1 a check failed).
-int run_hydrostatics(const CaseSpec& c, const RunOptions& opt);
+// Throws InputError for a rigid case (the command and the stage need a shell model).
+void require_shell_model(const CaseSpec& c);
 
 }  // namespace flexwave

@@ -26,11 +26,6 @@ std::filesystem::path output_directory(const CaseSpec& c, const RunOptions& opt)
 // Loads a case: a directory or .toml file; an empty path means the embedded default case.
 CaseSpec load_case(const std::filesystem::path& path);
 
-// `flexwave modes`: stage 1 only. `flexwave run`: every stage that exists. Both write
-// summary.json and print a short summary. Return the process exit code (0 ok, 1 a check failed).
-int run_modes(const CaseSpec& c, const RunOptions& opt);
-int run_all(const CaseSpec& c, const RunOptions& opt);
-
 // The hydrostatic stiffness (flexible cases: the hydrostatics stage, whose summary goes to
 // *hydrostatics when given), the structural damping and the response stage, on modes m; with
 // write_exports the WAMIT and NetCDF files of out_dir/response/ (pipeline/HydroExport.hpp).

@@ -1,4 +1,4 @@
-#include "pipeline/TransferStage.hpp"
+#include "cli/commands/TransferCommand.hpp"
 
 #include <algorithm>
 #include <cmath>
