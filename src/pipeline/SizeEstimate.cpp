@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 
 #include "core/Error.hpp"
 #include "pipeline/CaseModels.hpp"
@@ -40,11 +41,36 @@ void count_structure(const CaseSpec& c, SizeEstimate& e) {
   e.structure_bytes = kStructureBytesPerDof * 6.0 * e.structural_nodes;
 }
 
+// The longest edge of any element of m, m.
+double largest_edge(const SurfaceMesh& m) {
+  double longest = 0;
+  for (const MeshElement& el : m.elements) {
+    const int n = el.node_count();
+    for (int a = 0; a < n; ++a) {
+      const int i = el.nodes[static_cast<std::size_t>(a)];
+      const int j = el.nodes[static_cast<std::size_t>((a + 1) % n)];
+      longest = std::max(longest, (m.nodes.row(i) - m.nodes.row(j)).norm());
+    }
+  }
+  return longest;
+}
+
+// The shortest period of the case and its wavelength by the case's dispersion relation.
+void shortest_wave(const CaseSpec& c, SizeEstimate& e) {
+  if (c.periods.empty()) return;
+  e.shortest_period = *std::min_element(c.periods.begin(), c.periods.end());
+  const double omega = 2 * std::numbers::pi / e.shortest_period;
+  e.shortest_wavelength =
+      2 * std::numbers::pi / case_green_function(c)->wavenumber(omega, c.gravity);
+}
+
 // The fluid mesh's panels and the lid the panel solver would add.
 void count_fluid(const CaseSpec& c, SizeEstimate& e) {
   const SurfaceMesh wetted = build_fluid_mesh(c);
   e.fluid_panels = wetted.element_count();
   e.fluid_extent = extent(wetted);
+  e.largest_panel_edge = largest_edge(wetted);
+  shortest_wave(c, e);
   if (c.fluid_lid && e.fluid_panels > 0)
     e.lid_panels = static_cast<int>(
         make_interior_lid(make_panel_mesh(wetted, "size estimate"), c.fluid_lid_rings).size());
@@ -120,9 +146,35 @@ std::vector<SizeFinding> size_findings(const SizeEstimate& e, const MachineMemor
   return out;
 }
 
+std::vector<SizeFinding> wave_resolution_findings(const SizeEstimate& e) {
+  if (e.largest_panel_edge <= 0 || e.shortest_wavelength <= 0) return {};
+  const double per_wave = e.shortest_wavelength / e.largest_panel_edge;
+  if (per_wave >= kSoftPanelsPerWavelength) return {};
+  char text[256];
+  std::snprintf(
+      text, sizeof text,
+      "the shortest period T = %.4g s has a wavelength of %.4g m: %.2g panels per "
+      "wavelength (largest panel edge %.4g m), fewer than %g",
+      e.shortest_period, e.shortest_wavelength, per_wave, e.largest_panel_edge,
+      per_wave < kMinPanelsPerWavelength ? kMinPanelsPerWavelength : kSoftPanelsPerWavelength);
+  if (per_wave >= kMinPanelsPerWavelength)
+    return {{SizeLevel::warning, std::string(text) + ": the shortest periods are less accurate",
+             "refine the fluid mesh or drop the shortest periods"}};
+  char fix[256];
+  std::snprintf(fix, sizeof fix,
+                "drop the periods where the wavelength is below %.4g m (%g panels), or refine the "
+                "fluid mesh to panel edges of at most %.4g m",
+                kMinPanelsPerWavelength * e.largest_panel_edge, kMinPanelsPerWavelength,
+                e.shortest_wavelength / kMinPanelsPerWavelength);
+  return {{SizeLevel::error, std::string(text) + ": the fluid solution is meaningless there", fix}};
+}
+
 std::vector<std::string> require_case_fits(const CaseSpec& c) {
   std::vector<std::string> warnings;
-  for (const SizeFinding& f : size_findings(estimate_case_size(c), machine_memory())) {
+  const SizeEstimate e = estimate_case_size(c);
+  std::vector<SizeFinding> findings = size_findings(e, machine_memory());
+  for (SizeFinding& f : wave_resolution_findings(e)) findings.push_back(std::move(f));
+  for (const SizeFinding& f : findings) {
     if (f.level == SizeLevel::error) throw InputError(c.file.string(), f.text, f.fix);
     if (f.level == SizeLevel::warning) warnings.push_back(f.text + " (" + f.fix + ")");
   }

@@ -31,7 +31,10 @@ struct SizeEstimate {
   double fluid_bytes = 0;                             // panel solver, no symmetry
   double fluid_bytes_symmetric = 0;                   // panel solver, both planes of symmetry
   double structure_extent = 0, fluid_extent = 0;      // largest side of the bounding box, m
-  double peak_bytes() const;                          // without symmetry
+  // The wave resolution: the longest panel edge (m), the shortest period of the case (s) and its
+  // wavelength by the case's dispersion relation (m); 0 without a fluid mesh or periods.
+  double largest_panel_edge = 0, shortest_period = 0, shortest_wavelength = 0;
+  double peak_bytes() const;            // without symmetry
   double peak_bytes_symmetric() const;  // with both planes (the least the case can need)
   std::string text() const;             // one line: counts and memory
 };
@@ -42,6 +45,11 @@ inline constexpr double kStructureBytesPerDof = 4.6e3;
 // Largest sides outside which a length unit is likely wrong: floating structures measured in
 // metres span about 0.1 m (tank models) to 1000 m (very large floating structures).
 inline constexpr double kSmallestExpectedExtent = 0.05, kLargestExpectedExtent = 5000.0;
+
+// Panels per wavelength at the shortest period: below the hard limit the fluid solution is
+// meaningless there (negative radiation damping and the like), an error; below the soft limit
+// (that of `flexwave check`) a warning. The shipped cases, at 4.8-5, run with the warning.
+inline constexpr double kMinPanelsPerWavelength = 2.0, kSoftPanelsPerWavelength = 6.0;
 
 // Builds the case's meshes (generated or read; cheap next to the solve) and counts.
 SizeEstimate estimate_case_size(const CaseSpec& c);
@@ -57,8 +65,13 @@ struct SizeFinding {
 // memory, a warning for an extent outside [kSmallestExpectedExtent, kLargestExpectedExtent].
 std::vector<SizeFinding> size_findings(const SizeEstimate& e, const MachineMemory& machine);
 
+// The panels per wavelength at the shortest period against kMinPanelsPerWavelength (error) and
+// kSoftPanelsPerWavelength (warning); nothing without a fluid mesh or periods.
+std::vector<SizeFinding> wave_resolution_findings(const SizeEstimate& e);
+
 // For the solving commands: throws InputError (with the numbers and a fix) when the case cannot
-// fit; returns the warnings' texts.
+// fit or its shortest period is below the hard limit of the wave resolution; returns the
+// warnings' texts.
 std::vector<std::string> require_case_fits(const CaseSpec& c);
 
 }  // namespace flexwave

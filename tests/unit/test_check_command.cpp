@@ -7,9 +7,9 @@
 
 #include <algorithm>
 
+#include "cli/commands/CheckCommand.hpp"
 #include "core/generators/BoxGenerator.hpp"
 #include "io/CaseReader.hpp"
-#include "cli/commands/CheckCommand.hpp"
 #include "solver/fluid/DeepWaterGreenFunction.hpp"
 #include "support/TestSupport.hpp"
 
@@ -116,11 +116,19 @@ TEST(CheckFluidMesh, DegenerateAndStretchedPanels) {
 
 TEST(CheckFluidMesh, TooFewPanelsPerWavelength) {
   CheckReport r;
-  check_fluid_mesh(box_surface(22.5), {3.0}, kG, kDeep, r);  // lambda 14 m, panels 22.5 m
+  check_fluid_mesh(box_surface(22.5), {7.0}, kG, kDeep, r);  // lambda 76 m, panels 22.5 m
   EXPECT_TRUE(r.passed());
   EXPECT_THAT(items(r, CheckLevel::warning), HasSubstr("panels per wavelength, fewer than 6"));
   EXPECT_THAT(items(r, CheckLevel::warning),
-              HasSubstr("shortest wavelength 14.047 m (T = 3 s, deep water)"));
+              HasSubstr("shortest wavelength 76.4781 m (T = 7 s, deep water): 3.4 panels"));
+  // Below 2 panels per wavelength the solution is meaningless: an error (the hard limit that
+  // every solving command applies, pipeline/SizeEstimate.hpp).
+  CheckReport hard;
+  check_fluid_mesh(box_surface(22.5), {3.0}, kG, kDeep, hard);  // lambda 14 m
+  EXPECT_FALSE(hard.passed());
+  EXPECT_THAT(items(hard, CheckLevel::error),
+              HasSubstr("shortest wavelength 14.047 m (T = 3 s, deep water): 0.6 panels per "
+                        "wavelength, fewer than 2"));
 }
 
 TEST(CheckStructuralMesh, TwoUnconnectedParts) {

@@ -373,11 +373,18 @@ TEST(BoxGenerator, RejectsInvalidInput) {
 // A length in the wrong unit (millimetres as metres, a stray exponent) is an input error that
 // names the units, before the memory runs out or a count overflows.
 TEST(BoxGenerator, LengthsFarTooLargeForTheElementSizeAreUnitErrors) {
-  expect_input_error([] { generate_box_surface(BoxGeometry{9.7e10, 90, 40}, 10); },
-                     "cells, more than 100000");
+  expect_input_error(
+      [] {
+        generate_box_surface(BoxGeometry{9.7e10, 90, 40}, 10);
+      },
+      "cells, more than 5000");
   expect_input_error([] { generate_box_surface(BoxGeometry{90, 1e308, 40}, 10); }, "metres");
-  expect_input_error([] { generate_box_surface(BoxGeometry{90000, 90000, 40}, 10); },
-                     "more than 2000000 elements");
+  // 1500 x 1500 cells on the bottom: refused before its nodes are added.
+  expect_input_error(
+      [] {
+        generate_box_surface(BoxGeometry{15000, 15000, 40}, 10);
+      },
+      "more than 2000000 elements");
 }
 
 // ------------------------------------------------------------------------------------- hemisphere

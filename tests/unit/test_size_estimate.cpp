@@ -31,8 +31,8 @@ std::vector<SizeFinding> of_level(const std::vector<SizeFinding>& all, SizeLevel
 
 TEST(SizeEstimate, CountsTheBoxAndItsLidAndSizesTheInfluenceMatrices) {
   const SizeEstimate e = flexwave::estimate_case_size(box_case());
-  EXPECT_EQ(e.fluid_panels, 192);  // 8 x 8 bottom, 8 x 4 per side (the seed's mesh)
-  EXPECT_GT(e.lid_panels, 0);      // [fluid] lid is on by default
+  EXPECT_EQ(e.fluid_panels, 192);    // 8 x 8 bottom, 8 x 4 per side (the seed's mesh)
+  EXPECT_GT(e.lid_panels, 0);        // [fluid] lid is on by default
   EXPECT_EQ(e.structural_nodes, 0);  // rigid
   const double n = 192.0 + e.lid_panels;
   EXPECT_DOUBLE_EQ(e.fluid_bytes, 40.0 * n * n);
@@ -94,4 +94,53 @@ TEST(SizeEstimate, AnExtentFarOutsideFloatingStructuresIsAUnitWarning) {
   EXPECT_THAT(w[0].text, HasSubstr("the fluid mesh is 9e+04 m across"));
   EXPECT_THAT(w[0].text, HasSubstr("likely a length in the wrong unit"));
   EXPECT_THAT(w[0].fix, HasSubstr("millimetres"));
+}
+
+// Panels per wavelength at the shortest period: an error below 2, a warning below 6, nothing
+// above; the shipped hemisphere (4.8 at T = 6 s) runs with the warning.
+TEST(SizeEstimate, WaveResolutionAtTheShortestPeriod) {
+  SizeEstimate e;
+  e.largest_panel_edge = 1.0;
+  e.shortest_period = 2.0;
+  e.shortest_wavelength = 10.0;
+  EXPECT_TRUE(flexwave::wave_resolution_findings(e).empty());
+  e.shortest_wavelength = 5.0;
+  const auto soft = flexwave::wave_resolution_findings(e);
+  ASSERT_EQ(soft.size(), 1u);
+  EXPECT_EQ(soft[0].level, SizeLevel::warning);
+  EXPECT_THAT(soft[0].text, HasSubstr("5 panels per wavelength (largest panel edge 1 m), fewer "
+                                      "than 6"));
+  e.shortest_wavelength = 1.5;
+  const auto hard = flexwave::wave_resolution_findings(e);
+  ASSERT_EQ(hard.size(), 1u);
+  EXPECT_EQ(hard[0].level, SizeLevel::error);
+  EXPECT_THAT(hard[0].text, HasSubstr("1.5 panels per wavelength"));
+  EXPECT_THAT(hard[0].text, HasSubstr("fewer than 2: the fluid solution is meaningless"));
+  EXPECT_THAT(hard[0].fix, HasSubstr("panel edges of at most 0.75 m"));
+
+  const flexwave::CaseSpec hemisphere =
+      flexwave::read_case(flexwave::test::source_dir() / "cases/hemisphere");
+  const SizeEstimate h = flexwave::estimate_case_size(hemisphere);
+  EXPECT_DOUBLE_EQ(h.shortest_period, 6.0);
+  EXPECT_NEAR(h.shortest_wavelength, 9.80665 * 36 / (2 * 3.14159265358979), 1e-2);
+  const auto w = flexwave::wave_resolution_findings(h);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].level, SizeLevel::warning);
+  EXPECT_THAT(w[0].text, HasSubstr("4.8 panels per wavelength"));
+  std::vector<std::string> warnings;
+  EXPECT_NO_THROW(warnings = flexwave::require_case_fits(hemisphere));
+  EXPECT_EQ(warnings.size(), 1u);
+}
+
+// A case whose shortest period is far below what its panels resolve is refused before the solve.
+TEST(SizeEstimate, RequireCaseFitsRefusesAnUnresolvedShortestPeriod) {
+  flexwave::CaseSpec c = box_case();  // 11.25 m panels
+  c.periods = {1.0, 10.0};            // lambda 1.56 m at 1 s
+  try {
+    flexwave::require_case_fits(c);
+    ADD_FAILURE() << "no InputError";
+  } catch (const flexwave::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("T = 1 s"));
+    EXPECT_THAT(e.what(), HasSubstr("fewer than 2"));
+  }
 }

@@ -253,7 +253,12 @@ void check_panels_per_wavelength(double size, const std::vector<double>& periods
   const std::string text = "largest panel " + g6(size) + " m, shortest wavelength " + g6(lambda) +
                            " m (T = " + g6(t_min) + " s, " + water.name() +
                            "): " + fmt("%.1f", per_wave) + " panels per wavelength";
-  if (per_wave < limits.min_panels_per_wave)
+  if (per_wave < kMinPanelsPerWavelength)  // the hard limit of every solving command
+    r.add(CheckLevel::error, topic,
+          text + ", fewer than " + g6(kMinPanelsPerWavelength) +
+              ": the fluid solution is meaningless there; refine the mesh or drop the shortest "
+              "periods");
+  else if (per_wave < limits.min_panels_per_wave)
     r.add(CheckLevel::warning, topic,
           text + ", fewer than " + g6(limits.min_panels_per_wave) +
               ": refine the mesh or drop the shortest periods");

@@ -80,16 +80,20 @@ void MeshBuilder::add_element(const std::array<int, 4>& nodes, int group) {
     scale = std::max(scale, (q - p).squaredNorm());
   }
   FLEXWAVE_CHECK(n.norm() > 1e-12 * scale, "mesh generator: zero-area element");
-  if (mesh_.element_count() >= kMaxGeneratedElements)
+  require_room_for(1);
+  MeshElement e;
+  e.nodes = nodes;
+  e.group = group;
+  mesh_.elements.push_back(e);
+}
+
+void MeshBuilder::require_room_for(long long more) const {
+  if (mesh_.element_count() + more > kMaxGeneratedElements)
     throw InputError("mesh generator",
                      "the mesh has more than " + std::to_string(kMaxGeneratedElements) +
                          " elements, beyond what the solvers can take",
                      "check the units: lengths are in metres (a length given in millimetres is "
                      "1000 times too large); or give a larger element size");
-  MeshElement e;
-  e.nodes = nodes;
-  e.group = group;
-  mesh_.elements.push_back(e);
 }
 
 SurfaceMesh MeshBuilder::finish() && {
@@ -135,6 +139,7 @@ Block coons_block(const std::vector<Eigen::Vector3d>& bottom,
 }
 
 void add_block(MeshBuilder& b, const Block& block, bool flip, int group) {
+  b.require_room_for(static_cast<long long>(block.nu) * block.nv);
   std::vector<int> id(block.points.size());
   for (std::size_t k = 0; k < block.points.size(); ++k) id[k] = b.add_node(block.points[k]);
   auto at = [&](int i, int j) { return id[static_cast<std::size_t>(j * (block.nu + 1) + i)]; };

@@ -20,9 +20,11 @@ namespace flexwave::detail {
 // nodes of their common edges as long as both compute those nodes from the same formula.
 // Limits of a generated mesh, far beyond what the solvers take (a dense fluid matrix of 1e5
 // panels is 160 GB; 2e6 shell elements are 7e6 dofs), so that a length in the wrong unit ends in
-// an input error before the memory runs out rather than in an overflow.
+// an input error at once rather than in an overflow or an exhausted memory: at most 5000 cells
+// along one side (a block's points, 5000^2 at most, are allocated before it is checked) and
+// 2e6 elements in all.
 inline constexpr int kMaxGeneratedElements = 2'000'000;
-inline constexpr double kMaxCellsPerSide = 100'000;
+inline constexpr double kMaxCellsPerSide = 5'000;
 
 class MeshBuilder {
  public:
@@ -36,6 +38,10 @@ class MeshBuilder {
   // cell of a degenerate patch). Throws InternalError (FLEXWAVE_CHECK) on a twisted or zero-area
   // element (a bug), InputError beyond kMaxGeneratedElements elements.
   void add_quad(int a, int b, int c, int d, int group);
+
+  // Throws InputError when `more` elements would take the mesh past kMaxGeneratedElements:
+  // called before a block's nodes are added, so that an oversized block fails at once.
+  void require_room_for(long long more) const;
 
   SurfaceMesh finish() &&;
 
