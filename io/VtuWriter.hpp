@@ -25,7 +25,8 @@ struct PvdEntry {
   std::filesystem::path file;  // the .vtu, relative to the .pvd's folder
 };
 
-// Throws InternalError (FLEXWAVE_CHECK) for an absolute entry path (the collection must move with its files).
+// Throws InternalError (FLEXWAVE_CHECK) for an absolute entry path (the collection must move with
+// its files).
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
 
 }  // namespace flexwave

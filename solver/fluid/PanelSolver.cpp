@@ -14,8 +14,8 @@
 #include <cstdint>
 
 #include "core/Error.hpp"
-#include "solver/linalg/ComplexLu.hpp"
 #include "solver/fluid/RankineIntegrals.hpp"
+#include "solver/linalg/ComplexLu.hpp"
 
 namespace flexwave {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "core/Error.hpp"
-#include "solver/structure/ModalAnalysis.hpp"
 #include "solver/linalg/SparseCholesky.hpp"
+#include "solver/structure/ModalAnalysis.hpp"
 
 namespace flexwave {
 

@@ -324,8 +324,8 @@ TEST(CaseReader, RepeatedPeriodsAndHeadingsAndOverfinePeriodRanges) {
   EXPECT_THAT(parse_error(replaced(base, headings, "headings = [-90.0, 270.0]")),
               HasSubstr("headings -90 (entry 1) and 270 (entry 2) are the same"));
   EXPECT_EQ(parse_error(replaced(base, headings, "headings = [-90.0, 30.0, 90.0, 180.0]")), "");
-  const std::string fine = parse_error(
-      replaced(base, periods, "periods = { start = 2.0, stop = 18.0, step = 1e-9 }"));
+  const std::string fine =
+      parse_error(replaced(base, periods, "periods = { start = 2.0, stop = 18.0, step = 1e-9 }"));
   EXPECT_THAT(fine, HasSubstr("[waves.periods] gives 1.6e+10 periods (more than 100000)"));
   EXPECT_THAT(fine, HasSubstr("give a larger step"));
 }

@@ -1,12 +1,13 @@
-// The pressure fields of `flexwave render` (cli/commands/RenderCommand) on the hemisphere case at one
-// period and heading: the incident part is the closed form rho g e^{Kz} e^{iK(x cos b + y sin b)}
-// at the panel centroids, and the total pressure integrated over the wetted surface balances the
-// body's equation of motion, -integral p n_i dS = (-omega^2 M + C) xi (rigid-body modes about the
-// origin), which holds only if the incident, diffraction and radiation parts carry the right
-// signs and factors. About 1 s (432 panels, one frequency).
+// The pressure fields of `flexwave render` (cli/commands/RenderCommand) on the hemisphere case at
+// one period and heading: the incident part is the closed form
+// rho g e^{Kz} e^{iK(x cos b + y sin b)} at the panel centroids, and the total pressure integrated
+// over the wetted surface balances the body's equation of motion,
+// -integral p n_i dS = (-omega^2 M + C) xi (rigid-body modes about the origin), which holds only
+// if the incident, diffraction and radiation parts carry the right signs and factors. About 1 s
+// (432 panels, one frequency).
+#include "cli/commands/RenderCommand.hpp"
 #include "core/Log.hpp"
 #include "pipeline/Pipeline.hpp"
-#include "cli/commands/RenderCommand.hpp"
 #include "support/TestSupport.hpp"
 
 #include <gtest/gtest.h>
